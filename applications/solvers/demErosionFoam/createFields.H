@@ -1,0 +1,94 @@
+#include "readGravitationalAcceleration.H"
+
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+
+//- Name of the carrier phase: the void fraction is alpha.<continuousPhase>
+const word continuousPhase
+(
+    transportProperties.getOrDefault<word>("continuousPhase", "air")
+);
+
+Info<< "Reading field p\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+singlePhaseTransportModel carrierTransport(U, phi);
+
+Info<< "Reading/creating void fraction "
+    << IOobject::groupName("alpha", continuousPhase) << nl << endl;
+volScalarField alphac
+(
+    IOobject
+    (
+        IOobject::groupName("alpha", continuousPhase),
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+alphac.correctBoundaryConditions();
+
+surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
+
+// Phase-weighted flux; ungrouped, so that the carrier's turbulence model reads
+// constant/turbulenceProperties and names its fields k, epsilon, nut, ...
+surfaceScalarField alphaPhic("alphaPhi", alphacf*phi);
+
+Info<< "Creating turbulence model\n" << endl;
+autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
+turbulence
+(
+    PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>::New
+    (
+        alphac,
+        U,
+        alphaPhic,
+        phi,
+        carrierTransport
+    )
+);

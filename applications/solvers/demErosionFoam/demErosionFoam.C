@@ -1,0 +1,95 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles
+    (shear impact energy model, SIEM, with Finnie's model beside it).
+
+    This file is part of demErosionFoam, built on OpenFOAM v1912.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Application
+    demErosionFoam
+
+Description
+    Transient incompressible PIMPLE solver for a carrier gas with a void
+    fraction alpha.<continuousPhase> (default alpha.air), written in the
+    phase-weighted form that the particle coupling needs:
+
+        d(alpha)/dt + div(alpha U) = 0
+        d(alpha U)/dt + div(alpha U U) - div(alpha tau)
+            = -alpha grad(p) + alpha g + (particle momentum source)
+
+    p is the kinematic pressure [m2/s2]. The carrier's turbulence comes from
+    OpenFOAM's phase-weighted incompressible models (constant/turbulenceProperties).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "CFD-DEM solver for wall erosion by solid particles in a carrier gas"
+        " (transient, incompressible, PIMPLE)."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createTimeControls.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        carrierTransport.correct();
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                turbulence->correct();
+            }
+        }
+
+        #include "checkSolution.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
