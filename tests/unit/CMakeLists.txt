@@ -1,7 +1,7 @@
 # Unit tests (GoogleTest through ctest). Each module has its own folder.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-foreach(dir dem erosion)
+foreach(dir dem erosion fluidForces)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,178 @@
+// Drag laws (SPEC 4.2) against hand-computed values of their formulas, their
+// Stokes limits, the Ergun equation, and Stokes' terminal velocity.
+#include "fluidForces/DragLaws.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace fluid;
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+// Hand-computed values below carry 12+ significant digits; the laws are closed
+// forms, so agreement to 1e-10 relative checks the implementation, not a fit.
+constexpr double tight = 1e-10;
+}
+
+TEST(SchillerNaumann, HandComputedValues)
+{
+    // Re = 1: 24 (1 + 0.15) = 27.6
+    EXPECT_NEAR(schillerNaumannCd(1.0), 27.6, 27.6*tight);
+    // Re = 100: 0.24 (1 + 0.15 * 100^0.687) = 0.24 (1 + 0.15 * 23.6588...) = 1.09173109109
+    EXPECT_NEAR(schillerNaumannCd(100.0), 1.0917310910949, 1.09*tight);
+    // Newton regime
+    EXPECT_DOUBLE_EQ(schillerNaumannCd(2000.0), 0.44);
+}
+
+TEST(SchillerNaumann, NearlyContinuousAtRe1000)
+{
+    // The correlation meets the Newton value 0.44 within 0.5 % (0.4384 at Re = 999)
+    EXPECT_NEAR(schillerNaumannCd(999.0)/0.44, 1.0, 0.005);
+}
+
+TEST(SchillerNaumann, StokesLimitOfTheCoefficient)
+{
+    // K -> 3 pi mu d as Re -> 0 (the 0.15 Re^0.687 term vanishes)
+    const DragInput in{1e-4, 1.0, 1.2, 1.8e-5, 0.0};
+    EXPECT_NEAR(dragCoefficient(DragModel::SchillerNaumann, in), 3*pi*1.8e-5*1e-4, 1e-22);
+}
+
+TEST(SchillerNaumann, ForceEqualsTextbookForm)
+{
+    // F = pi d^2/8 rho C_D |U-v| (U-v), here at Re_s = 1.2*5*3e-4/1.8e-5 = 100
+    const DragInput in{3e-4, 1.0, 1.2, 1.8e-5, 5.0};
+    const double F = pi*3e-4*3e-4/8*1.2*schillerNaumannCd(100.0)*5.0*5.0;
+    EXPECT_NEAR(dragCoefficient(DragModel::SchillerNaumann, in)*5.0, F, F*tight);
+}
+
+TEST(DiFelice, HandComputedValues)
+{
+    // C_D(1) = (0.63 + 4.8)^2 = 29.4849; C_D(100) = (0.63 + 0.48)^2 = 1.2321
+    EXPECT_NEAR(diFeliceCd(1.0), 29.4849, 29.5*tight);
+    EXPECT_NEAR(diFeliceCd(100.0), 1.2321, 1.2*tight);
+    // chi(10) = 3.7 - 0.65 exp(-0.125) = 3.12637701332; chi peaks down to 3.05 at Re = 10^1.5
+    EXPECT_NEAR(diFeliceChi(10.0), 3.1263770133200, 3.1*tight);
+    EXPECT_NEAR(diFeliceChi(std::pow(10.0, 1.5)), 3.05, 3.05*tight);
+}
+
+TEST(DiFelice, VoidageFunction)
+{
+    // F = pi d^2/8 rho C_D(Re) alpha^(2-chi) |U-v|^2 with Re = alpha rho |U-v| d/mu
+    const double d = 5e-4, rho = 1.2, mu = 1.8e-5, slip = 2.0, alpha = 0.6;
+    const double Re = alpha*rho*slip*d/mu;
+    const double F = pi*d*d/8*rho*diFeliceCd(Re)*std::pow(alpha, 2 - diFeliceChi(Re))*slip*slip;
+    const DragInput in{d, alpha, rho, mu, slip};
+    EXPECT_NEAR(dragCoefficient(DragModel::DiFelice, in)*slip, F, F*tight);
+}
+
+TEST(Gidaspow, DiluteLimitIsSchillerNaumann)
+{
+    const DragInput in{2e-4, 1.0, 1.2, 1.8e-5, 3.0};
+    EXPECT_NEAR
+    (
+        dragCoefficient(DragModel::Gidaspow, in),
+        dragCoefficient(DragModel::SchillerNaumann, in),
+        1e-12*dragCoefficient(DragModel::SchillerNaumann, in)
+    );
+}
+
+TEST(Gidaspow, FixedBedGivesErgun)
+{
+    // A fixed bed (v = 0) of voidage eps, interstitial velocity U, superficial
+    // Us = eps U. Model A: -eps dp/dx = n K U, n = (1-eps)/V_p particles per volume.
+    // Ergun: -dp/dx = 150 mu (1-eps)^2 Us/(eps^3 d^2) + 1.75 rho (1-eps) Us^2/(eps^3 d)
+    for (double eps : {0.36, 0.4, 0.45, 0.5})
+    {
+        for (double Us : {0.01, 0.1, 1.0})
+        {
+            const double d = 1e-3, rho = 1.2, mu = 1.8e-5;
+            const double U = Us/eps;
+            const double Vp = pi*d*d*d/6;
+            const DragInput in{d, eps, rho, mu, U};
+            const double dpdx = (1 - eps)/Vp*dragCoefficient(DragModel::Gidaspow, in)*U/eps;
+            const double ergun =
+                150*mu*(1 - eps)*(1 - eps)*Us/(eps*eps*eps*d*d)
+              + 1.75*rho*(1 - eps)*Us*Us/(eps*eps*eps*d);
+            EXPECT_NEAR(dpdx, ergun, 1e-12*ergun) << "eps " << eps << " Us " << Us;
+        }
+    }
+}
+
+TEST(Beetstra, HandComputedValue)
+{
+    // phi = 0.3, Re = 20:
+    //   F0 = 10 phi/(1-phi)^2 + (1-phi)^2 (1 + 1.5 sqrt(phi)) = 6.12244898 + 0.89257608 = 7.01502506
+    //   F1 = 0.413 Re/(24 (1-phi)^2) (1/(1-phi) + 3 phi (1-phi) + 8.4 Re^-0.343)
+    //        / (1 + 10^(3 phi) Re^(-(1 + 4 phi)/2)) = 2.74843201
+    EXPECT_NEAR(beetstraF(0.3, 20.0), 9.763457068135, 9.76*tight);
+}
+
+TEST(Beetstra, StokesLimitOfASingleSphere)
+{
+    EXPECT_NEAR(beetstraF(0.0, 0.0), 1.0, 1e-14);
+    EXPECT_NEAR(beetstraF(1e-12, 1e-12), 1.0, 1e-5);
+    const DragInput in{1e-4, 1.0, 1.2, 1.8e-5, 0.0};
+    EXPECT_NEAR(dragCoefficient(DragModel::Beetstra, in), 3*pi*1.8e-5*1e-4, 1e-22);
+}
+
+TEST(Beetstra, ForceDefinition)
+{
+    // F_d = 3 pi mu d alpha (U - v) F(phi, Re), Re = alpha rho |U-v| d/mu
+    const double d = 1e-3, rho = 1.2, mu = 1.8e-5, slip = 0.5, alpha = 0.55;
+    const double Re = alpha*rho*slip*d/mu;
+    const DragInput in{d, alpha, rho, mu, slip};
+    const double F = 3*pi*mu*d*alpha*slip*beetstraF(1 - alpha, Re);
+    EXPECT_NEAR(dragCoefficient(DragModel::Beetstra, in)*slip, F, F*tight);
+}
+
+TEST(TerminalVelocity, StokesRegime)
+{
+    // 20 um glass bead in a water-like fluid: Stokes' v = (rho_p - rho_f) g d^2/(18 mu)
+    // = 3.27e-4 m/s at Re = 6.5e-3, where Schiller-Naumann's correction
+    // 0.15 Re^0.687 = 4.7e-3 bounds the deviation from Stokes.
+    const double d = 2e-5, rhoP = 2500, rhoF = 1000, mu = 1e-3, g = 9.81;
+    const double vStokes = (rhoP - rhoF)*g*d*d/(18*mu);
+    const double v = terminalVelocity(DragModel::SchillerNaumann, d, rhoP, rhoF, mu, g);
+    const double Re = rhoF*v*d/mu;
+    EXPECT_NEAR(v, vStokes/(1 + 0.15*std::pow(Re, 0.687)), 1e-10*vStokes);
+    const double ReStokes = rhoF*vStokes*d/mu;
+    EXPECT_LT(1.0 - v/vStokes, 0.15*std::pow(ReStokes, 0.687));
+    EXPECT_GT(1.0 - v/vStokes, 0.0);
+}
+
+TEST(TerminalVelocity, ForceBalanceAtIntermediateRe)
+{
+    // 300 um sand in air: Re_t ~ 40; the result must balance weight and drag
+    const double d = 3e-4, rhoP = 2650, rhoF = 1.2, mu = 1.8e-5, g = 9.81;
+    for (DragModel m : {DragModel::SchillerNaumann, DragModel::DiFelice,
+                        DragModel::Gidaspow, DragModel::Beetstra})
+    {
+        const double v = terminalVelocity(m, d, rhoP, rhoF, mu, g);
+        const double weight = (rhoP - rhoF)*pi*d*d*d/6*g;
+        const DragInput in{d, 1.0, rhoF, mu, v};
+        EXPECT_NEAR(dragCoefficient(m, in)*v, weight, 1e-9*weight) << dragModelName(m);
+        EXPECT_GT(v, 1.0);
+        EXPECT_LT(v, 3.0);
+    }
+}
+
+TEST(DragModelNames, RoundTripAndError)
+{
+    for (DragModel m : {DragModel::SchillerNaumann, DragModel::DiFelice,
+                        DragModel::Gidaspow, DragModel::Beetstra})
+    {
+        EXPECT_EQ(dragModelFromName(dragModelName(m)), m);
+    }
+    try
+    {
+        dragModelFromName("Ergun");
+        FAIL() << "expected an error";
+    }
+    catch (const std::invalid_argument& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("Ergun"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("SchillerNaumann, DiFelice, Gidaspow, Beetstra"), std::string::npos);
+    }
+}
