@@ -26,7 +26,7 @@ set(DEMERO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 
 enable_testing()
 
-foreach(dir src/dem src/erosion src/fluidForces tests/unit benchmarks/dem)
+foreach(dir src/dem src/erosion src/fluidForces tests/unit benchmarks/dem validation/impingement)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
