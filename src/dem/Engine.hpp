@@ -1,0 +1,308 @@
+// The DEM engine: polydisperse spheres, rigid triangle walls, Hertz-Mindlin or
+// linear contacts per material pair, cell lists with a Verlet skin, velocity-
+// Verlet integration, wall-contact records for observers, save/load.
+//
+// Data layout: structure of arrays, one std::vector per particle quantity.
+// Particle indices change when the neighbour list is rebuilt (the particles are
+// sorted by cell for memory locality) and on removal; ids never change.
+//
+// Usage:
+//   dem::Engine eng;
+//   int glass = eng.addMaterial({"glass", 48e9, 0.2, 2800});
+//   int steel = eng.addMaterial({"steel", 200e9, 0.3, 7800});
+//   eng.setPairProperties(glass, glass, {0.9, 0.3});
+//   eng.setPairProperties(glass, steel, {0.8, 0.4});
+//   eng.addWallPatch("bottom", steel, points, polygons);  // faces fanned
+//   eng.insertParticle({0, 0, 0.01}, 1e-3, glass);
+//   eng.setGravity({0, 0, -9.81});
+//   eng.setTimeStep(1e-6);               // checked against stableTimeStep()
+//   eng.addObserver(&erosionModel);      // dem::WallContactObserver*
+//   for (...) { eng.externalForces()[i] = ...; eng.step(); }
+#pragma once
+
+#include "dem/ContactLaws.hpp"
+#include "dem/Error.hpp"
+#include "dem/Materials.hpp"
+#include "dem/TimeStep.hpp"
+#include "dem/WallContact.hpp"
+#include "dem/WallMesh.hpp"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dem {
+
+struct EngineSettings
+{
+    //- Verlet skin [m]. <= 0: half the smallest particle radius at the first
+    //  neighbour-list build.
+    double skin = 0;
+    //- Overlap beyond this fraction of the smaller radius is numerical trouble.
+    double maxOverlapRatio = 0.1;
+    //- Wall triangles whose normals differ by less than this [deg] belong to one
+    //  smooth surface: a sphere feels one contact with it.
+    double wallSmoothAngleDeg = 20;
+    //- false: particles do not touch each other (one- and two-way coupled
+    //  flows); no neighbour list is built and no particle pair needs contact
+    //  properties. Walls act as always.
+    bool particleCollisions = true;
+    //- Sort the particles by cell at every neighbour-list rebuild.
+    bool sortParticles = true;
+    TimeStepRules timeStep;
+};
+
+//- Random insertion in an axis-aligned box without overlaps (SPEC: insertion).
+struct RandomInsertion
+{
+    Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  //!< centres stay >= r inside
+    int count = 0;
+    double radiusMin = 0, radiusMax = 0;   //!< radius uniform in [min, max]
+    int material = 0;
+    Vec3 velocity = Vec3::Zero();
+    std::uint64_t seed = 1;
+    int maxAttemptsPerParticle = 1000;
+};
+
+//- Tangential history of one particle-particle contact (restart, tests).
+struct PairHistory
+{
+    std::int64_t idA, idB;   //!< persistent ids; xi is the displacement of A relative to B
+    Vec3 xi;
+};
+
+class Engine
+{
+public:
+    explicit Engine(const EngineSettings& settings = EngineSettings());
+
+    // ------------------------------------------------------------ setup --
+
+    int addMaterial(const Material& m);
+    void setPairProperties(int a, int b, const PairProperties& p);
+    const MaterialTable& materials() const { return materials_; }
+
+    //- A rigid wall patch from polygons (fanned into triangles that remember
+    //  the polygon index as their face). Returns the patch index.
+    int addWallPatch
+    (
+        const std::string& name, int material,
+        const std::vector<Vec3>& points,
+        const std::vector<std::vector<int>>& faces
+    );
+    //- A rigid wall patch from triangles with their face index each.
+    int addWallTriangles
+    (
+        const std::string& name, int material,
+        const std::vector<Vec3>& points,
+        const std::vector<std::array<int, 3>>& triangles,
+        const std::vector<int>& faceOfTriangle
+    );
+    //- The patch translates with velocity v from now on.
+    void setWallVelocity(int patch, const Vec3& v);
+    const WallMesh& walls() const { return walls_; }
+
+    void setGravity(const Vec3& g) { gravity_ = g; }
+    const Vec3& gravity() const { return gravity_; }
+
+    // ------------------------------------------------------- particles --
+
+    //- Insert one particle; returns its persistent id.
+    std::int64_t insertParticle
+    (
+        const Vec3& x, double radius, int material,
+        const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero()
+    );
+    //- Insert particles at given positions (one material); returns their ids.
+    std::vector<std::int64_t> insertParticles
+    (
+        const std::vector<Vec3>& x, const std::vector<double>& radius, int material,
+        const Vec3& v = Vec3::Zero()
+    );
+    //- Random positions in a box, no overlap with each other nor with the
+    //  particles already there. Throws if a particle cannot be placed.
+    std::vector<std::int64_t> insertRandom(const RandomInsertion& spec);
+
+    //- Remove particles by current index. Other ids stay; wall contacts of
+    //  removed particles are reported as ended at the next step.
+    void removeParticles(std::vector<std::int32_t> indices);
+
+    std::size_t size() const { return x_.size(); }
+    const std::vector<Vec3>& positions() const { return x_; }
+    const std::vector<Vec3>& velocities() const { return v_; }
+    const std::vector<Vec3>& angularVelocities() const { return w_; }
+    const std::vector<double>& radii() const { return r_; }
+    const std::vector<std::int64_t>& ids() const { return id_; }
+    const std::vector<std::uint16_t>& materialIndex() const { return mat_; }
+    double mass(std::size_t i) const { return 1.0/invMass_[i]; }
+    //- Contact forces and torques of the last step (without external/gravity).
+    const std::vector<Vec3>& contactForces() const { return f_; }
+    const std::vector<Vec3>& contactTorques() const { return t_; }
+    //- Index of a particle by id (linear search), -1 if absent.
+    std::int32_t indexOf(std::int64_t id) const;
+
+    void setVelocity(std::size_t i, const Vec3& v) { v_[i] = v; }
+    void setAngularVelocity(std::size_t i, const Vec3& w) { w_[i] = w; }
+    //- Moving a particle by hand invalidates the neighbour list.
+    void setPosition(std::size_t i, const Vec3& x);
+
+    //- Per-particle external force and torque (fluid coupling), applied in the
+    //  next step(s) until changed. Indexed like positions(); they follow the
+    //  particles when the engine reorders them.
+    std::vector<Vec3>& externalForces() { return fExt_; }
+    std::vector<Vec3>& externalTorques() { return tExt_; }
+
+    // ------------------------------------------------------- time step --
+
+    //- Set dt [s]; it is checked against stableTimeStep() at the next step
+    //  (and after every insertion or material change).
+    void setTimeStep(double dt);
+    double timeStep() const { return dt_; }
+    //- The largest stable step for the loaded materials and particles (SPEC 1.6).
+    TimeStepLimit stableTimeStep() const;
+    //- The same, as if particles of radius minRadius[m] of material m were
+    //  present too (particles about to be inserted); entries <= 0 are ignored
+    TimeStepLimit stableTimeStep(const std::vector<double>& minRadius) const;
+    const TimeStepRules& timeStepRules() const { return settings_.timeStep; }
+    void setTimeStepRules(const TimeStepRules& r);
+    //- Where warnings go (default: std::cerr).
+    void setWarningHandler(std::function<void(const std::string&)> h) { warn_ = std::move(h); }
+
+    // ------------------------------------------------------------ run --
+
+    //- One velocity-Verlet step.
+    void step();
+    //- n steps (the external forces stay as they are during them).
+    void run(long n);
+
+    double time() const { return time_; }
+    long stepCount() const { return stepCount_; }
+
+    // --------------------------------------------------- wall contacts --
+
+    //- All particle-wall contacts after the force computation of the last step.
+    const std::vector<WallContact>& wallContacts() const { return contacts_; }
+    //- Ids of contacts that ended during the last step.
+    const std::vector<std::uint64_t>& endedWallContacts() const { return ended_; }
+    //- Observers are called once per step (not owned).
+    void addObserver(WallContactObserver* o);
+    void removeObserver(WallContactObserver* o);
+
+    // ----------------------------------------------------- diagnostics --
+
+    double kineticEnergy() const;       //!< translation + rotation [J]
+    //- Bytes held by the engine for its particles: all per-particle arrays,
+    //  neighbour list with contact histories, wall lists, wall contacts (capacity).
+    std::size_t memoryBytes() const;
+    long neighbourListBuilds() const { return builds_; }
+    double skin() const { return skin_; }
+    //- Pairs of the current neighbour list (ids, each pair once).
+    std::vector<std::pair<std::int64_t, std::int64_t>> neighbourPairs() const;
+    //- Nonzero tangential histories of particle-particle contacts.
+    std::vector<PairHistory> pairHistories() const;
+
+    // --------------------------------------------------------- restart --
+
+    //- Write / read the complete state (binary, same machine type). A loaded
+    //  engine continues bit for bit like the saved one. Observers, warning
+    //  handler are not saved.
+    void save(std::ostream& os) const;
+    void load(std::istream& is);
+
+private:
+    // One neighbour of particle i (half list: each pair once, j > i) and the
+    // tangential displacement of the pair (float: 12 bytes instead of 24).
+    struct Neighbour
+    {
+        std::int32_t j;
+        float xi[3];
+    };
+    // Candidate triangle of a particle (wall neighbour list, sorted by particle).
+    struct WallPair
+    {
+        std::int32_t particle;
+        std::int32_t tri;
+    };
+    struct PendingHistory
+    {
+        std::int32_t i, j;
+        float xi[3];
+    };
+    struct Candidate
+    {
+        std::int32_t tri;
+        TrianglePoint::Region region;
+        double dist;
+        Vec3 point, normal;
+    };
+
+    void ensureReady();
+    void checkTimeStep();
+    enum class Stage { KickDrift, Kick, KickKickDrift };
+    template<Stage S> void integrate();
+    void computeForces(double dtHistory, bool commitWalls);
+    void pairForces(double dtHistory);
+    void wallForces(double dtHistory, bool commitWalls);
+    void selectWallContacts(std::int32_t i, std::vector<Candidate>& cands);
+    void rebuild();
+    void extractHistories();
+    void sortParticles(const Vec3& lo, double h, const std::array<int, 3>& n);
+    void buildWallList(const Vec3& lo, double h, const std::array<int, 3>& n,
+                       const std::vector<std::int32_t>& cellStart);
+    void invalidate();
+    void notifyObservers();
+    [[noreturn]] void overlapTrouble(std::int32_t i, std::int32_t j, double delta, bool wall) const;
+    [[noreturn]] void numericalTrouble(std::size_t i) const;
+    void resizeParticles(std::size_t n);
+    template<class F> void forEachParticleArray(F&& f);
+
+    EngineSettings settings_;
+    MaterialTable materials_;
+    WallMesh walls_;
+    Vec3 gravity_ = Vec3::Zero();
+    std::function<void(const std::string&)> warn_;
+
+    // Per-particle arrays.
+    std::vector<Vec3> x_, v_, w_, f_, t_, fExt_, tExt_;
+    std::vector<double> r_, invMass_;
+    std::vector<std::int64_t> id_;
+    std::vector<std::uint16_t> mat_;
+    std::vector<std::array<float, 3>> xBuild_;  //!< position at the last build, minus origin
+    std::vector<std::uint16_t> nbCount_;        //!< neighbours of each particle
+
+    // Neighbour lists.
+    std::vector<Neighbour> nb_;
+    std::vector<WallPair> wallList_;
+    std::vector<PendingHistory> pending_;       //!< histories while the list is invalid
+    bool listValid_ = false;
+    Vec3 buildOrigin_ = Vec3::Zero();
+    std::vector<Vec3> wallDispAtBuild_;         //!< per patch
+    double skin_ = 0;
+    double maxDisp2_ = 0;                       //!< max |x - xBuild|^2 since build
+    double buildTolerance_ = 0;                 //!< float rounding bound of xBuild
+    long builds_ = 0;
+
+    // Wall contacts: current and previous step (sorted by particle), histories.
+    std::vector<WallContact> contacts_, prevContacts_;
+    std::vector<Vec3> contactXi_, prevContactXi_;
+    std::vector<std::uint64_t> ended_, pendingEnded_;
+    std::vector<Candidate> candScratch_;
+    std::vector<char> keepScratch_, matchedScratch_;
+    std::uint64_t nextContactId_ = 1;
+    std::vector<WallContactObserver*> observers_;
+
+    // Time.
+    double dt_ = 0;
+    double time_ = 0;
+    long stepCount_ = 0;
+    bool dtChecked_ = false;
+    bool forcesValid_ = false;
+    bool forcesZeroed_ = false;                 //!< f_, t_ zeroed by the fused pass
+    std::int64_t nextId_ = 0;
+};
+
+} // namespace dem

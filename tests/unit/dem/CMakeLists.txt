@@ -1,0 +1,21 @@
+# Unit tests of the DEM engine (GoogleTest). Every physics test compares with an
+# analytic reference and states its tolerance.
+set(DEM_TESTS
+  ContactLawsTest
+  HertzImpactTest
+  RestitutionTest
+  ObliqueImpactTest
+  EnergyTest
+  WallMeshTest
+  NeighbourSearchTest
+  SettlingTest
+  ValidationTest
+  EngineStateTest
+  EngineOptionsTest
+)
+foreach(t ${DEM_TESTS})
+  add_executable(dem${t} ${t}.cpp)
+  target_link_libraries(dem${t} PRIVATE demEngine GTest::gtest GTest::gtest_main)
+  target_compile_options(dem${t} PRIVATE ${DEMERO_WARNINGS})
+  gtest_discover_tests(dem${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS dem)
+endforeach()

@@ -1,0 +1,151 @@
+// Insertion, removal, persistent ids, save/load (bit-for-bit continuation),
+// external forces.
+#include "TestScenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace dem;
+
+namespace {
+
+Engine scene(std::uint64_t seed)
+{
+    Engine eng;
+    const int m = eng.addMaterial({"p", 1e7, 0.3, 2500});
+    const int s = eng.addMaterial({"steel", 2e8, 0.3, 7800});
+    eng.setPairProperties(m, m, {0.5, 0.5});
+    PairProperties ps{0.7, 0.3};
+    ps.rolling = RollingLaw::ConstantTorque;
+    ps.rollingFriction = 0.05;
+    eng.setPairProperties(m, s, ps);
+    demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, 2);
+    RandomInsertion ins;
+    ins.boxMin = {0, 0, 0};
+    ins.boxMax = {0.02, 0.02, 0.04};
+    ins.count = 300;
+    ins.radiusMin = 8e-4;
+    ins.radiusMax = 1.2e-3;
+    ins.material = m;
+    ins.seed = seed;
+    eng.insertRandom(ins);
+    eng.setGravity({0, 0, -9.81});
+    eng.setTimeStep(1e-5);
+    return eng;
+}
+
+} // namespace
+
+TEST(EngineState, RandomInsertionHasNoOverlaps)
+{
+    Engine eng = scene(3);
+    const auto& x = eng.positions();
+    const auto& r = eng.radii();
+    for (std::size_t i = 0; i < eng.size(); ++i)
+    {
+        for (int d = 0; d < 3; ++d) EXPECT_GE(x[i][d], r[i]);
+        for (std::size_t j = i + 1; j < eng.size(); ++j) EXPECT_GE((x[i] - x[j]).norm(), r[i] + r[j]);
+    }
+}
+
+TEST(EngineState, IdsStayUniqueAndPersistent)
+{
+    Engine eng = scene(4);
+    eng.run(500);
+    // Remember each particle's radius by id (a per-particle property).
+    std::map<std::int64_t, double> radiusOf;
+    for (std::size_t i = 0; i < eng.size(); ++i) radiusOf[eng.ids()[i]] = eng.radii()[i];
+    std::vector<std::int32_t> rm;
+    for (std::int32_t i = 0; i < static_cast<std::int32_t>(eng.size()); i += 7) rm.push_back(i);
+    std::set<std::int64_t> removed;
+    for (const std::int32_t i : rm) removed.insert(eng.ids()[i]);
+    eng.removeParticles(rm);
+    RandomInsertion one;
+    one.boxMin = {0, 0, 0};
+    one.boxMax = {0.02, 0.02, 0.04};
+    one.count = 1;
+    one.radiusMin = one.radiusMax = 1e-3;
+    one.seed = 99;
+    const std::int64_t newId = eng.insertRandom(one).at(0);
+    EXPECT_EQ(newId, 300);
+    eng.run(500);
+    std::set<std::int64_t> ids(eng.ids().begin(), eng.ids().end());
+    EXPECT_EQ(ids.size(), eng.size());
+    EXPECT_EQ(eng.size(), 300 - rm.size() + 1);
+    for (std::size_t i = 0; i < eng.size(); ++i)
+    {
+        const std::int64_t id = eng.ids()[i];
+        EXPECT_FALSE(removed.count(id));
+        if (id != newId) { EXPECT_EQ(eng.radii()[i], radiusOf.at(id)); }
+    }
+}
+
+// A saved and loaded engine continues bit for bit like the original.
+TEST(EngineState, SaveLoadContinuesExactly)
+{
+    Engine a = scene(5);
+    a.run(1500);
+    std::stringstream buf;
+    a.save(buf);
+    Engine b;
+    b.load(buf);
+    a.run(700);
+    b.run(700);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.ids()[i], b.ids()[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+            EXPECT_EQ(a.positions()[i][d], b.positions()[i][d]);
+            EXPECT_EQ(a.velocities()[i][d], b.velocities()[i][d]);
+            EXPECT_EQ(a.angularVelocities()[i][d], b.angularVelocities()[i][d]);
+        }
+    }
+    ASSERT_EQ(a.wallContacts().size(), b.wallContacts().size());
+    for (std::size_t k = 0; k < a.wallContacts().size(); ++k)
+    {
+        EXPECT_EQ(a.wallContacts()[k].contactId, b.wallContacts()[k].contactId);
+        EXPECT_EQ(a.wallContacts()[k].forceTangential, b.wallContacts()[k].forceTangential);
+    }
+    EXPECT_EQ(a.pairHistories().size(), b.pairHistories().size());
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_EQ(a.stepCount(), b.stepCount());
+
+    std::stringstream bad("not an engine");
+    EXPECT_THROW(b.load(bad), Error);
+}
+
+// External force: a constant force F on a free particle gives x = F t^2/(2m)
+// exactly (velocity Verlet is exact for constant acceleration, up to round-off).
+TEST(EngineState, ExternalForceAndTorque)
+{
+    Engine eng;
+    const int m = eng.addMaterial({"p", 1e7, 0.3, 2500});
+    eng.setPairProperties(m, m, {0.5, 0.5});
+    eng.insertParticle(Vec3::Zero(), 1e-3, m);
+    eng.insertParticle(Vec3(0.1, 0, 0), 1e-3, m);
+    eng.setTimeStep(1e-5);
+    const std::int32_t i = eng.indexOf(0);
+    const double mass = eng.mass(i), I = 0.4*mass*1e-6;
+    eng.externalForces()[i] = Vec3(0, 0, 1e-3);
+    eng.externalTorques()[i] = Vec3(1e-9, 0, 0);
+    eng.run(1000);
+    const std::int32_t k = eng.indexOf(0);
+    const double t = eng.time();
+    EXPECT_NEAR(eng.positions()[k].z()/(1e-3*t*t/(2*mass)), 1, 1e-9);
+    EXPECT_NEAR(eng.angularVelocities()[k].x()/(1e-9*t/I), 1, 1e-9);
+}
+
+TEST(EngineState, MemoryPerParticleIsReported)
+{
+    Engine eng = scene(6);
+    eng.run(200);
+    const double perParticle = static_cast<double>(eng.memoryBytes())/static_cast<double>(eng.size());
+    std::printf("memory: %.1f bytes per particle (300 particles, dilute)\n", perParticle);
+    EXPECT_GT(perParticle, 200);  // at least the per-particle arrays
+    EXPECT_LT(perParticle, 400);
+}
