@@ -72,6 +72,9 @@ volScalarField alphac
     zeroGradientFvPatchScalarField::typeName
 );
 alphac.correctBoundaryConditions();
+// Keep the old time level from the start: the particles change alphac at the
+// beginning of every step, before d(alphac)/dt is first asked for
+alphac.oldTime();
 
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 
@@ -92,3 +95,35 @@ turbulence
         carrierTransport
     )
 );
+
+// The particle cloud, when the case has constant/demProperties
+const dimensionedScalar rhoc("rho", dimDensity, transportProperties);
+
+autoPtr<demCloud> cloud;
+if
+(
+    IOobject
+    (
+        "demProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ
+    ).typeHeaderOk<IOdictionary>(true)
+)
+{
+    Info<< "Creating the DEM particle cloud (constant/demProperties)\n" << endl;
+    cloud.reset
+    (
+        new demCloud
+        (
+            U, p, alphac, g, rhoc.value(),
+            rhoc.value()*gAverage(carrierTransport.nu()().primitiveField())
+        )
+    );
+    alphacf = fvc::interpolate(alphac);
+    alphaPhic = alphacf*phi;
+}
+else
+{
+    Info<< "No constant/demProperties: carrier gas only\n" << endl;
+}

@@ -26,6 +26,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
+#include "demCloud.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -62,6 +63,13 @@ int main(int argc, char *argv[])
 
         carrierTransport.correct();
 
+        if (cloud.valid())
+        {
+            cloud->evolve();
+            alphacf = fvc::interpolate(alphac);
+            alphaPhic = alphacf*phi;
+        }
+
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
@@ -81,9 +89,19 @@ int main(int argc, char *argv[])
 
         #include "checkSolution.H"
 
+        if (cloud.valid() && runTime.writeTime())
+        {
+            cloud->write();
+        }
+
         runTime.write();
 
         runTime.printExecutionTime(Info);
+    }
+
+    if (cloud.valid())
+    {
+        cloud->summary();
     }
 
     Info<< "End\n" << endl;

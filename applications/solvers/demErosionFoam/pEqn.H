@@ -13,13 +13,16 @@
         "phiHbyA",
         fvc::flux(HbyA)
       + alphacRAUf*fvc::ddtCorr(U, phi)
-      + alphacRAUf*(g & mesh.Sf())
     );
 
     if (p.needReference())
     {
         adjustPhi(phiHbyA, U, p);
     }
+
+    // Gravity as a face flux, after the flux balance of a closed domain
+    // (its wall fluxes are balanced by the pressure, not by adjustPhi)
+    phiHbyA += alphacRAUf*(g & mesh.Sf());
 
     // Update the pressure BCs to ensure flux consistency
     constrainPressure(p, U, phiHbyA, alphacRAUf);

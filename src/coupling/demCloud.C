@@ -1,0 +1,1350 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "checkedDictionary.H"
+#include "wallPolyPatch.H"
+#include "interpolation.H"
+#include "mathematicalConstants.H"
+#include "IFstream.H"
+#include "FlatOutput.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace Foam;
+namespace cd = Foam::checkedDictionary;
+
+namespace
+{
+
+constexpr scalar pi = constant::mathematical::pi;
+
+//- Where a particle whose gas velocity is still to be interpolated was
+//  interpolated: far enough for any distance test, small enough to square
+const point notInterpolated(1e100, 1e100, 1e100);
+
+dem::Vec3 toEigen(const vector& v)
+{
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+
+vector toFoam(const dem::Vec3& v)
+{
+    return vector(v.x(), v.y(), v.z());
+}
+
+//- Engine settings from the timeStep sub-dictionary of demProperties
+dem::EngineSettings engineSettings(const dictionary& dict)
+{
+    dem::EngineSettings s;
+    // The coupling keeps per-particle arrays aligned with the engine's
+    s.sortParticles = false;
+    // Particle collisions: on with four-way coupling unless switched off
+    // (the keywords are checked where the coupling dictionary is read)
+    if (dict.isDict("coupling"))
+    {
+        const dictionary& c = dict.subDict("coupling");
+        const word mode = c.getOrDefault<word>("mode", "fourWay");
+        s.particleCollisions =
+            c.getOrDefault<bool>("particleCollisions", mode == "fourWay");
+    }
+    if (dict.isDict("timeStep"))
+    {
+        const dictionary& ts = dict.subDict("timeStep");
+        cd::checkKeywords
+        (
+            ts,
+            {
+                "deltaT", "rayleighFraction", "stepsPerContact", "impactSpeed",
+                "maxOverlap", "skin", "onViolation"
+            }
+        );
+        s.timeStep.rayleighFraction =
+            cd::getScalar(ts, "rayleighFraction", cd::openClosed(0, 1), 0.2);
+        s.timeStep.stepsPerContact = int
+        (
+            ts.found("stepsPerContact")
+          ? cd::getLabel(ts, "stepsPerContact", 1, 100000)
+          : 20
+        );
+        s.timeStep.impactSpeed =
+            cd::getScalar(ts, "impactSpeed", cd::nonNegative(), 0);
+        s.maxOverlapRatio =
+            cd::getScalar(ts, "maxOverlap", cd::open(0, 1), 0.1);
+        s.skin = cd::getScalar(ts, "skin", cd::nonNegative(), 0);
+        s.timeStep.warnOnly =
+            cd::getChoice(ts, "onViolation", {"stop", "warn"}, "stop") == "warn";
+    }
+    return s;
+}
+
+//- "a-b" or "b-a" entry of the interactions dictionary
+const dictionary* pairDict
+(
+    const dictionary& interactions, const word& a, const word& b
+)
+{
+    const word ab = a + "-" + b;
+    const word ba = b + "-" + a;
+    if (interactions.isDict(ab)) return &interactions.subDict(ab);
+    if (interactions.isDict(ba)) return &interactions.subDict(ba);
+    return nullptr;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+demCloud::demCloud
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& alphac,
+    const dimensionedVector& g,
+    scalar rhoF,
+    scalar muF
+)
+:
+    mesh_(U.mesh()),
+    U_(U),
+    p_(p),
+    alphac_(alphac),
+    g_(g),
+    rhoF_(rhoF),
+    muF_(muF),
+    dict_
+    (
+        IOobject
+        (
+            "demProperties",
+            U.mesh().time().constant(),
+            U.mesh(),
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    coupling_(couplingMode::fourWay),
+    collisions_(true),
+    drag_(fluid::DragModel::SchillerNaumann),
+    pressureGradientForce_(true),
+    alphaMin_(0.3),
+    interpScheme_("cellPoint"),
+    interpUpdate_(0.05),
+    dtDemRequested_(0),
+    dtSafety_(1),
+    logInterval_(1),
+    engine_(engineSettings(dict_)),
+    search_(U.mesh()),
+    rateWindowStart_(0),
+    Ksum_
+    (
+        IOobject("demKsum", U.mesh().time().timeName(), U.mesh()),
+        U.mesh(),
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    KU_
+    (
+        IOobject("demKU", U.mesh().time().timeName(), U.mesh()),
+        U.mesh(),
+        dimensionedVector(dimVelocity/dimTime, Zero)
+    ),
+    massInjected_(0),
+    massLeft_(0),
+    nInjected_(0),
+    nLeft_(0),
+    massLeftPatch_(U.mesh().boundaryMesh().size(), Zero),
+    maxOverlapRatio_(0),
+    nSubSteps_(0),
+    gasSource_(Zero),
+    particleDrag_(Zero),
+    timeForces_(0),
+    timeEngine_(0),
+    timeLocate_(0),
+    particleSteps_(0)
+{
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "The DEM particle cloud (constant/demProperties) runs on one"
+            << " processor only: particles that cross a processor boundary"
+            << " would be lost." << nl
+            << "    Run this case without -parallel, or move"
+            << " constant/demProperties aside to run the carrier gas alone"
+            << " in parallel." << exit(FatalError);
+    }
+
+    cd::checkKeywords
+    (
+        dict_,
+        {
+            "particleMaterials", "wallMaterials", "walls", "interactions",
+            "injection", "coupling", "erosion", "timeStep", "logInterval"
+        }
+    );
+    logInterval_ =
+        dict_.found("logInterval")
+      ? cd::getLabel(dict_, "logInterval", 1, labelMax)
+      : 1;
+
+    // Coupling
+    if (dict_.isDict("coupling"))
+    {
+        const dictionary& c = dict_.subDict("coupling");
+        cd::checkKeywords
+        (
+            c,
+            {
+                "mode", "particleCollisions", "drag", "pressureGradientForce",
+                "alphaMin", "interpolation", "interpolationUpdate"
+            }
+        );
+        const word mode = cd::getChoice
+        (
+            c, "mode", {"oneWay", "twoWay", "fourWay"}, "fourWay"
+        );
+        coupling_ =
+            mode == "oneWay" ? couplingMode::oneWay
+          : mode == "twoWay" ? couplingMode::twoWay
+          : couplingMode::fourWay;
+        collisions_ = c.getOrDefault<bool>
+        (
+            "particleCollisions", coupling_ == couplingMode::fourWay
+        );
+        drag_ = fluid::dragModelFromName
+        (
+            cd::getChoice
+            (
+                c, "drag",
+                {"SchillerNaumann", "DiFelice", "Gidaspow", "Beetstra"},
+                "SchillerNaumann"
+            )
+        );
+        pressureGradientForce_ =
+            c.getOrDefault<bool>("pressureGradientForce", true);
+        alphaMin_ = cd::getScalar(c, "alphaMin", cd::open(0, 1), 0.3);
+        interpScheme_ = cd::getChoice
+        (
+            c, "interpolation", {"cellPoint", "cell"}, "cellPoint"
+        );
+        interpUpdate_ =
+            cd::getScalar(c, "interpolationUpdate", cd::nonNegative(), 0.05);
+    }
+    cellSize_ = cbrt(mesh_.V().field());
+
+    if (dict_.isDict("timeStep"))
+    {
+        const dictionary& ts = dict_.subDict("timeStep");
+        if (ts.found("deltaT"))
+        {
+            ITstream& is = ts.lookup("deltaT");
+            const token t(is);
+            if (!(t.isWord() && t.wordToken() == "auto"))
+            {
+                dtDemRequested_ = cd::getScalar(ts, "deltaT", cd::positive());
+            }
+        }
+    }
+
+    const dimensionedVector gDem(g);
+    engine_.setGravity(toEigen(gDem.value()));
+    engine_.setWarningHandler
+    (
+        [](const std::string& msg) { WarningInFunction << msg.c_str() << endl; }
+    );
+
+    try
+    {
+        readMaterials();
+        createWalls();
+        createErosion();
+        readInjectors();
+        readState();
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict_)
+            << e.what() << exit(FatalIOError);
+    }
+
+    relocate();
+    if (coupling_ != couplingMode::oneWay)
+    {
+        updateVoidFraction();
+    }
+
+    if (Pstream::master())
+    {
+        mkDir(mesh_.time().globalPath()/"postProcessing"/"demCloud");
+        totalsFile_.reset
+        (
+            new OFstream
+            (
+                mesh_.time().globalPath()/"postProcessing"/"demCloud"
+               /("erosionTotals_" + mesh_.time().timeName() + ".dat")
+            )
+        );
+        OFstream& os = totalsFile_();
+        os  << "# time particles massInjected massLeft";
+        forAll(wallPatches_, wi)
+        {
+            const word& n = mesh_.boundaryMesh()[wallPatches_[wi]].name();
+            os  << " " << n << ":shearImpactEnergy"
+                << " " << n << ":erosionVolumeSIEM"
+                << " " << n << ":erosionVolumeFinnie"
+                << " " << n << ":wallImpacts";
+        }
+        os  << nl;
+    }
+
+    Info<< "demCloud: " << nParticles() << " particles, "
+        << wallPatches_.size() << " wall patches, "
+        << injectors_.size() << " injectors, coupling "
+        << (coupling_ == couplingMode::oneWay ? "oneWay"
+          : coupling_ == couplingMode::twoWay ? "twoWay" : "fourWay")
+        << ", particle collisions " << (collisions_ ? "on" : "off")
+        << ", drag " << fluid::dragModelName(drag_) << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
+
+void demCloud::readMaterials()
+{
+    const dictionary& pm = cd::subDict(dict_, "particleMaterials");
+    const dictionary& wm = cd::subDict(dict_, "wallMaterials");
+
+    auto addMaterial = [&](const word& name, const dictionary& d, bool wall)
+    {
+        if (wall)
+        {
+            cd::checkKeywords
+            (
+                d,
+                {
+                    "youngsModulus", "poissonRatio", "density",
+                    "plasticFlowPressure", "lambda"
+                }
+            );
+        }
+        else
+        {
+            cd::checkKeywords(d, {"youngsModulus", "poissonRatio", "density"});
+        }
+        dem::Material m;
+        m.name = name;
+        m.youngsModulus = cd::getScalar(d, "youngsModulus", cd::positive());
+        m.poissonRatio = cd::getScalar(d, "poissonRatio", cd::halfOpen(0, 0.5));
+        m.density = cd::getScalar(d, "density", cd::positive());
+        return engine_.addMaterial(m);
+    };
+
+    for (const entry& e : pm)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(pm)
+                << "particleMaterials: '" << e.keyword()
+                << "' must be a dictionary (youngsModulus, poissonRatio, density)"
+                << exit(FatalIOError);
+        }
+        addMaterial(e.keyword(), e.dict(), false);
+        particleMaterialNames_.append(e.keyword());
+    }
+    if (particleMaterialNames_.empty())
+    {
+        FatalIOErrorInFunction(pm)
+            << "particleMaterials is empty: define at least one material"
+            << exit(FatalIOError);
+    }
+    for (const entry& e : wm)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(wm)
+                << "wallMaterials: '" << e.keyword() << "' must be a dictionary"
+                << exit(FatalIOError);
+        }
+        addMaterial(e.keyword(), e.dict(), true);
+    }
+}
+
+
+void demCloud::createWalls()
+{
+    const dictionary& walls = cd::subDict(dict_, "walls");
+    const dictionary& wm = dict_.subDict("wallMaterials");
+    const dictionary& interactions = cd::subDict(dict_, "interactions");
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    engineOfPatch_.setSize(bm.size(), -1);
+
+    // Particle-particle pairs: only with collisions (what is off costs nothing)
+    const label nP = particleMaterialNames_.size();
+    auto pairProps = [&](const dictionary& d)
+    {
+        cd::checkKeywords
+        (
+            d,
+            {
+                "restitution", "friction", "rollingFriction", "contactModel",
+                "stiffness", "stiffnessRatio"
+            }
+        );
+        dem::PairProperties pp;
+        pp.restitution = cd::getScalar(d, "restitution", cd::openClosed(0, 1));
+        pp.friction = cd::getScalar(d, "friction", cd::nonNegative());
+        pp.rollingFriction =
+            cd::getScalar(d, "rollingFriction", cd::nonNegative(), 0);
+        pp.rolling =
+            pp.rollingFriction > 0
+          ? dem::RollingLaw::ConstantTorque : dem::RollingLaw::None;
+        const word law = cd::getChoice
+        (
+            d, "contactModel", {"HertzMindlin", "linear"}, "HertzMindlin"
+        );
+        if (law == "linear")
+        {
+            pp.normal = dem::NormalLaw::LinearSpringDashpot;
+            pp.linearStiffness = cd::getScalar(d, "stiffness", cd::positive());
+            pp.linearStiffnessRatio =
+                cd::getScalar(d, "stiffnessRatio", cd::positive(), 2.0/7.0);
+        }
+        return pp;
+    };
+
+    for (const entry& e : interactions)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(interactions)
+                << "interactions: '" << e.keyword()
+                << "' must be a dictionary named <material>-<material>"
+                << exit(FatalIOError);
+        }
+    }
+
+    if (collisions_)
+    {
+        for (label a = 0; a < nP; ++a)
+        {
+            for (label b = a; b < nP; ++b)
+            {
+                const dictionary* d = pairDict
+                (
+                    interactions, particleMaterialNames_[a], particleMaterialNames_[b]
+                );
+                if (!d)
+                {
+                    FatalIOErrorInFunction(interactions)
+                        << "Particle collisions are on, but the interactions"
+                        << " dictionary has no entry '"
+                        << particleMaterialNames_[a] << "-"
+                        << particleMaterialNames_[b] << "'" << nl
+                        << "    add it, or set coupling { particleCollisions off; }"
+                        << exit(FatalIOError);
+                }
+                engine_.setPairProperties(int(a), int(b), pairProps(*d));
+            }
+        }
+    }
+
+    // Every wall patch becomes a DEM wall; so does a patch of another type
+    // that 'walls' names literally (a distributor plate: gas passes, particles
+    // do not)
+    forAll(bm, patchi)
+    {
+        const polyPatch& pp = bm[patchi];
+        if
+        (
+            !isA<wallPolyPatch>(pp)
+         && !walls.found(pp.name(), keyType::LITERAL)
+        )
+        {
+            continue;
+        }
+        const entry* ePtr = walls.findEntry(pp.name(), keyType::REGEX);
+        if (!ePtr || !ePtr->isDict())
+        {
+            FatalIOErrorInFunction(walls)
+                << "Wall patch '" << pp.name() << "' has no entry in "
+                << walls.name() << nl
+                << "    add '" << pp.name() << " { material <wallMaterial>; }'"
+                << " (patch names and regular expressions are allowed)"
+                << exit(FatalIOError);
+        }
+        const dictionary& wd = ePtr->dict();
+        cd::checkKeywords(wd, {"material", "velocity"});
+        const word matName = wd.get<word>("material");
+        if (!wm.isDict(matName))
+        {
+            FatalIOErrorInFunction(wd)
+                << "Wall material '" << matName << "' of patch '" << pp.name()
+                << "' is not in wallMaterials (" << flatOutput(wm.toc()) << ")"
+                << exit(FatalIOError);
+        }
+        const label wallMat = nP + wm.toc().find(matName);
+
+        // Particle-wall pairs
+        for (label a = 0; a < nP; ++a)
+        {
+            const dictionary* d =
+                pairDict(interactions, particleMaterialNames_[a], matName);
+            if (!d)
+            {
+                FatalIOErrorInFunction(interactions)
+                    << "The interactions dictionary has no entry '"
+                    << particleMaterialNames_[a] << "-" << matName
+                    << "' (particles of '" << particleMaterialNames_[a]
+                    << "' against the wall patch '" << pp.name() << "')"
+                    << exit(FatalIOError);
+            }
+            engine_.setPairProperties(int(a), int(wallMat), pairProps(*d));
+        }
+
+        std::vector<dem::Vec3> points(pp.nPoints());
+        const pointField& lp = pp.localPoints();
+        forAll(lp, i) points[i] = toEigen(lp[i]);
+        std::vector<std::vector<int>> faces(pp.size());
+        const faceList& lf = pp.localFaces();
+        forAll(lf, fi)
+        {
+            faces[fi].assign(lf[fi].begin(), lf[fi].end());
+        }
+        const int ep = engine_.addWallPatch(pp.name(), int(wallMat), points, faces);
+        if (wd.found("velocity"))
+        {
+            engine_.setWallVelocity(ep, toEigen(wd.get<vector>("velocity")));
+        }
+        engineOfPatch_[patchi] = wallPatches_.size();
+        wallPatches_.append(patchi);
+    }
+}
+
+
+void demCloud::createErosion()
+{
+    const dictionary& wm = dict_.subDict("wallMaterials");
+    const dictionary& interactions = dict_.subDict("interactions");
+    const label nP = particleMaterialNames_.size();
+
+    erosion::Models models{false, false};
+    if (dict_.isDict("erosion"))
+    {
+        const dictionary& ed = dict_.subDict("erosion");
+        cd::checkKeywords(ed, {"models", "rateWindowStart"});
+        const wordList names(ed.get<wordList>("models"));
+        for (const word& n : names)
+        {
+            if (n == "SIEM") models.siem = true;
+            else if (n == "Finnie") models.finnie = true;
+            else
+            {
+                FatalIOErrorInFunction(ed)
+                    << "Unknown erosion model '" << n << "' in "
+                    << ed.name() << nl << "    allowed: (SIEM Finnie)"
+                    << exit(FatalIOError);
+            }
+        }
+        rateWindowStart_ =
+            cd::getScalar(ed, "rateWindowStart", cd::nonNegative(), 0);
+    }
+    if (!models.siem && !models.finnie)
+    {
+        return;   // no erosion asked for: no observer, no fields
+    }
+
+    const wordList wallMatNames(wm.toc());
+    std::vector<erosion::WallMaterial> materials;
+    for (const word& n : wallMatNames)
+    {
+        const dictionary& d = wm.subDict(n);
+        materials.push_back
+        (
+            erosion::WallMaterial
+            {
+                n,
+                cd::getScalar(d, "plasticFlowPressure", cd::positive()),
+                cd::getScalar(d, "lambda", cd::nonNegative(), 0.25),
+                cd::getScalar(d, "density", cd::positive())
+            }
+        );
+    }
+
+    std::vector<erosion::PatchSpec> patches;
+    erosion::FrictionTable mu(int(nP), int(wallPatches_.size()), 0.0);
+    const dictionary& walls = dict_.subDict("walls");
+    forAll(wallPatches_, wi)
+    {
+        const label patchi = wallPatches_[wi];
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        const scalarField& a = mesh_.magSf().boundaryField()[patchi];
+        const word matName =
+            walls.findEntry(pp.name(), keyType::REGEX)->dict().get<word>("material");
+        patches.push_back
+        (
+            erosion::PatchSpec
+            {
+                pp.name(),
+                std::vector<double>(a.begin(), a.end()),
+                int(wallMatNames.find(matName))
+            }
+        );
+        for (label pm = 0; pm < nP; ++pm)
+        {
+            const dictionary* d =
+                pairDict(interactions, particleMaterialNames_[pm], matName);
+            mu.set(int(pm), int(wi), d->get<scalar>("friction"));
+        }
+    }
+
+    erosion_.reset
+    (
+        new erosion::ErosionAccumulator(patches, materials, mu, models)
+    );
+    const auto& matIndex = engine_.materialIndex();
+    erosion_->setParticleMaterial
+    (
+        [&matIndex](const dem::WallContact& c) { return int(matIndex[c.particle]); }
+    );
+    engine_.addObserver(erosion_.get());
+    erosion_->startRateWindow(rateWindowStart_);
+
+    createErosionFields();
+}
+
+
+void demCloud::createErosionFields()
+{
+    const wordList names
+    ({
+        "shearImpactEnergy", "erosionVolumeSIEM", "erosionDepthSIEM",
+        "erosionVolumeFinnie", "erosionDepthFinnie", "wallImpacts",
+        "erosionRateSIEM", "erosionRateFinnie"
+    });
+    const dimensionSet rate(dimMass/dimArea/dimTime);
+    const dimensionSet* dims[] =
+    {
+        &dimEnergy, &dimVolume, &dimLength, &dimVolume, &dimLength, &dimless,
+        &rate, &rate
+    };
+    erosionFields_.setSize(names.size());
+    forAll(names, i)
+    {
+        erosionFields_.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject
+                (
+                    names[i],
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(*dims[i], Zero),
+                calculatedFvPatchScalarField::typeName
+            )
+        );
+    }
+}
+
+
+void demCloud::readInjectors()
+{
+    if (!dict_.isDict("injection"))
+    {
+        return;
+    }
+    const dictionary& inj = dict_.subDict("injection");
+    label i = 0;
+    for (const entry& e : inj)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(inj)
+                << "injection: '" << e.keyword() << "' must be a dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& d = e.dict();
+        const word mat = d.get<word>("material");
+        const label mi = particleMaterialNames_.find(mat);
+        if (mi < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "Unknown particle material '" << mat << "' in "
+                << d.name() << nl << "    particleMaterials: "
+                << flatOutput(particleMaterialNames_) << exit(FatalIOError);
+        }
+        injectors_.setSize(i + 1);
+        injectors_.set
+        (
+            i++,
+            particleInjector::New
+            (
+                e.keyword(), d, mesh_, mi, engine_.materials()[int(mi)].density
+            )
+        );
+    }
+}
+
+
+label demCloud::locate(const point& x, label hint) const
+{
+    if (hint >= 0)
+    {
+        if (mesh_.pointInCell(x, hint, polyMesh::FACE_PLANES))
+        {
+            return hint;
+        }
+        for (const label c : mesh_.cellCells()[hint])
+        {
+            if (mesh_.pointInCell(x, c, polyMesh::FACE_PLANES))
+            {
+                return c;
+            }
+        }
+    }
+    return search_.findCell(x, hint);
+}
+
+
+void demCloud::relocate()
+{
+    const std::size_t n = engine_.size();
+    cell_.resize(n, -1);
+    Uf_.resize(n, Zero);
+    xInterp_.resize(n, notInterpolated);
+    const auto& x = engine_.positions();
+    std::vector<std::int32_t> gone;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const point xi = toFoam(x[i]);
+        const label c = locate(xi, cell_[i]);
+        if (c < 0)
+        {
+            gone.push_back(std::int32_t(i));
+            const label facei = search_.findNearestBoundaryFace(xi);
+            const label patchi =
+                facei >= 0 ? mesh_.boundaryMesh().whichPatch(facei) : -1;
+            const scalar m = engine_.mass(i);
+            massLeft_ += m;
+            ++nLeft_;
+            if (patchi >= 0)
+            {
+                massLeftPatch_[patchi] += m;
+                if (engineOfPatch_[patchi] >= 0)
+                {
+                    WarningInFunction
+                        << "Particle " << engine_.ids()[i] << " at " << xi
+                        << " left the mesh through the wall patch '"
+                        << mesh_.boundaryMesh()[patchi].name() << "'" << nl
+                        << "    (a DEM step too large for the impact speed,"
+                        << " or a wall too soft: see timeStep in"
+                        << " constant/demProperties)" << endl;
+                }
+            }
+        }
+        if (c != cell_[i] && i < xInterp_.size())
+        {
+            xInterp_[i] = notInterpolated;   // new cell: interpolate afresh
+        }
+        cell_[i] = c;
+    }
+    if (!gone.empty())
+    {
+        engine_.removeParticles(gone);
+        std::size_t k = 0;
+        std::size_t g = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (g < gone.size() && std::size_t(gone[g]) == i)
+            {
+                ++g;
+                continue;
+            }
+            cell_[k] = cell_[i];
+            Uf_[k] = Uf_[i];
+            xInterp_[k] = xInterp_[i];
+            ++k;
+        }
+        cell_.resize(k);
+        Uf_.resize(k);
+        xInterp_.resize(k);
+    }
+}
+
+
+void demCloud::inject(scalar t, scalar dt)
+{
+    // A new particle must not touch a DEM wall: the wall faces of its cell
+    // and of the cells around it are checked
+    const particleInjector::acceptFunction clearOfWalls =
+        [this](const point& x, scalar d, label celli)
+        {
+            const scalar r = 0.5*d;
+            const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+            auto clear = [&](label c)
+            {
+                for (const label facei : mesh_.cells()[c])
+                {
+                    if (mesh_.isInternalFace(facei)) continue;
+                    const label patchi = bm.whichPatch(facei);
+                    if (engineOfPatch_[patchi] < 0) continue;
+                    const pointHit h =
+                        mesh_.faces()[facei].nearestPoint(x, mesh_.points());
+                    if (h.distance() < r) return false;
+                }
+                return true;
+            };
+            if (!clear(celli)) return false;
+            for (const label c : mesh_.cellCells()[celli])
+            {
+                if (!clear(c)) return false;
+            }
+            return true;
+        };
+
+    std::vector<particleInjector::newParticle> list;
+    forAll(injectors_, ii)
+    {
+        list.clear();
+        injectors_[ii].inject(t, dt, U_, clearOfWalls, list);
+        for (const auto& np : list)
+        {
+            engine_.insertParticle
+            (
+                toEigen(np.x), 0.5*np.d, int(injectors_[ii].material()),
+                toEigen(np.v)
+            );
+            cell_.push_back(np.cell);
+            Uf_.push_back(Zero);
+            xInterp_.push_back(notInterpolated);
+            massInjected_ += engine_.materials()[int(injectors_[ii].material())].density
+                            *pi/6*pow3(np.d);
+            ++nInjected_;
+        }
+    }
+}
+
+
+void demCloud::fluidForces
+(
+    const interpolation<vector>& UInterp,
+    const volVectorField& gradp,
+    scalarField& KsumStep,
+    vectorField& KUStep,
+    vector& dragSum
+)
+{
+    const std::size_t n = engine_.size();
+    const auto& x = engine_.positions();
+    const auto& v = engine_.velocities();
+    const auto& r = engine_.radii();
+    std::vector<dem::Vec3>& F = engine_.externalForces();
+    const bool coupled = coupling_ != couplingMode::oneWay;
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const label c = cell_[i];
+        const point xi = toFoam(x[i]);
+        // The gas velocity at the particle is interpolated again once the
+        // particle has moved by interpolationUpdate times its cell's size (the
+        // gas field is frozen over the CFD step)
+        if (magSqr(xi - xInterp_[i]) > sqr(interpUpdate_*cellSize_[c]))
+        {
+            Uf_[i] = UInterp.interpolate(xi, c);
+            xInterp_[i] = xi;
+        }
+        const vector& Uf = Uf_[i];
+        const vector vi = toFoam(v[i]);
+        const vector slip = Uf - vi;
+        const scalar d = 2*r[i];
+        const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
+        const scalar K = fluid::dragCoefficient(drag_, in);
+        vector Fi = K*slip;
+        dragSum += Fi;
+        if (pressureGradientForce_)
+        {
+            // p is kinematic: -V_p rho_f grad(p) (with gravity in p: buoyancy)
+            Fi -= (pi/6*d*d*d*rhoF_)*gradp[c];
+        }
+        F[i] = toEigen(Fi);
+
+        if (coupled)
+        {
+            // Gas source -sum K (U_p - v)/V, written as -Ksum U + KU so that
+            // it is exact at the frozen field and implicit in U
+            KsumStep[c] += K;
+            KUStep[c] += K*(U_[c] - Uf + vi);
+        }
+    }
+}
+
+
+void demCloud::updateVoidFraction()
+{
+    scalarField solid(mesh_.nCells(), Zero);
+    const auto& r = engine_.radii();
+    forAll(cell_, i)
+    {
+        solid[cell_[i]] += 4.0/3.0*pi*pow3(r[i]);
+    }
+    solid /= mesh_.V().field();
+    label nFloored = 0;
+    scalarField& a = alphac_.primitiveFieldRef();
+    forAll(a, c)
+    {
+        a[c] = 1 - solid[c];
+        if (a[c] < alphaMin_)
+        {
+            a[c] = alphaMin_;
+            ++nFloored;
+        }
+    }
+    alphac_.correctBoundaryConditions();
+    reduce(nFloored, sumOp<label>());
+    if (nFloored)
+    {
+        WarningInFunction
+            << nFloored << " cells have a void fraction below alphaMin = "
+            << alphaMin_ << " (set to alphaMin). Cells much smaller than a few"
+            << " particle volumes make the void fraction unreliable: coarsen"
+            << " the mesh there, or lower coupling/alphaMin in"
+            << " constant/demProperties." << endl;
+    }
+}
+
+
+scalar demCloud::demTimeStep() const
+{
+    // The particles present and those the injectors may still bring
+    std::vector<double> minRadius(engine_.materials().size(), 0.0);
+    forAll(injectors_, i)
+    {
+        const scalar r = 0.5*injectors_[i].minDiameterToCome();
+        double& rm = minRadius[size_t(injectors_[i].material())];
+        if (r > 0 && (rm <= 0 || r < rm)) rm = r;
+    }
+    const dem::TimeStepLimit lim = engine_.stableTimeStep(minRadius);
+    if (dtDemRequested_ > 0)
+    {
+        return dtDemRequested_;   // the engine refuses or warns if above lim
+    }
+    if (!std::isfinite(lim.dt))
+    {
+        return mesh_.time().deltaTValue();
+    }
+    return lim.dt;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void demCloud::evolve()
+{
+    try
+    {
+        evolveSteps();
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "DEM particle cloud, time " << mesh_.time().timeName() << ":" << nl
+            << "    " << e.what() << nl
+            << "    (settings: constant/demProperties; the times written"
+            << " before are intact)" << exit(FatalError);
+    }
+}
+
+
+void demCloud::evolveSteps()
+{
+    const Time& runTime = mesh_.time();
+    const scalar dtCfd = runTime.deltaTValue();
+    const scalar t0 = runTime.value() - dtCfd;
+
+    const volVectorField gradp(fvc::grad(p_));
+    autoPtr<interpolation<vector>> UInterp
+    (
+        interpolation<vector>::New(interpScheme_, U_)
+    );
+    // A new gas field: every particle interpolates afresh
+    std::fill(xInterp_.begin(), xInterp_.end(), notInterpolated);
+
+    const label nCells = mesh_.nCells();
+    scalarField KsumStep(nCells, Zero);
+    vectorField KUStep(nCells, Zero);
+
+    // Positions injectors insert now, before the DEM step is chosen
+    inject(t0, 0);
+    const scalar dtDem = demTimeStep();
+    nSubSteps_ = max(label(1), label(std::ceil(dtCfd/dtDem*(1 - 1e-12))));
+    const scalar h = dtCfd/nSubSteps_;
+    engine_.setTimeStep(h);
+
+    maxOverlapRatio_ = 0;
+    vector dragSum(Zero);
+    using clock = std::chrono::steady_clock;
+    for (label s = 0; s < nSubSteps_; ++s)
+    {
+        const auto c0 = clock::now();
+        inject(t0 + s*h, h);
+        fluidForces(UInterp(), gradp, KsumStep, KUStep, dragSum);
+        const auto c1 = clock::now();
+        engine_.step();
+        const auto c2 = clock::now();
+        for (const dem::WallContact& c : engine_.wallContacts())
+        {
+            maxOverlapRatio_ = max(maxOverlapRatio_, c.overlap/c.radius);
+        }
+        relocate();
+        const auto c3 = clock::now();
+        timeForces_ += std::chrono::duration<double>(c1 - c0).count();
+        timeEngine_ += std::chrono::duration<double>(c2 - c1).count();
+        timeLocate_ += std::chrono::duration<double>(c3 - c2).count();
+        particleSteps_ += double(engine_.size());
+    }
+
+    if (coupling_ != couplingMode::oneWay)
+    {
+        const scalarField& V = mesh_.V().field();
+        const scalar w = 1.0/(nSubSteps_*rhoF_);
+        Ksum_.primitiveFieldRef() = KsumStep*w/V;
+        KU_.primitiveFieldRef() = KUStep*w/V;
+        Ksum_.correctBoundaryConditions();
+        KU_.correctBoundaryConditions();
+        updateVoidFraction();
+
+        // Check of the exchange: the gas source at the frozen U of the step,
+        // integrated over the mesh, is minus the drag on the particles
+        // averaged over the sub-steps
+        gasSource_ = rhoF_*gSum((KU_.primitiveField() - Ksum_.primitiveField()*U_.primitiveField())*V);
+    }
+
+    particleDrag_ = returnReduce(dragSum, sumOp<vector>())/scalar(nSubSteps_);
+
+    writeTotals();
+
+    if (runTime.timeIndex() % logInterval_ == 0)
+    {
+        label nP = nParticles();
+        reduce(nP, sumOp<label>());
+        const scalar mIn = returnReduce(massInjected_, sumOp<scalar>());
+        const scalar mOut = returnReduce(massLeft_, sumOp<scalar>());
+        const scalar ovl = returnReduce(maxOverlapRatio_, maxOp<scalar>());
+        Info<< "demCloud: particles " << nP
+            << ", sub-steps " << nSubSteps_ << " x " << h << " s"
+            << ", max wall overlap/R " << ovl
+            << ", injected " << mIn << " kg, left " << mOut << " kg";
+        if (erosion_)
+        {
+            scalar vS = 0, vF = 0;
+            for (int wi = 0; wi < erosion_->nPatches(); ++wi)
+            {
+                const erosion::PatchTotals t = erosion_->totals(wi);
+                vS += t.erosionVolumeSIEM;
+                vF += t.erosionVolumeFinnie;
+            }
+            reduce(vS, sumOp<scalar>());
+            reduce(vF, sumOp<scalar>());
+            Info<< ", eroded SIEM " << vS << " m3, Finnie " << vF << " m3";
+        }
+        Info<< endl;
+        if (coupling_ != couplingMode::oneWay)
+        {
+            Info<< "demCloud: momentum exchange: gas source " << gasSource_
+                << " N, drag on the particles " << particleDrag_ << " N" << endl;
+        }
+    }
+}
+
+
+tmp<fvVectorMatrix> demCloud::SU(volVectorField& U) const
+{
+    tmp<fvVectorMatrix> tS(new fvVectorMatrix(U, dimVelocity*dimVolume/dimTime));
+    if (coupling_ != couplingMode::oneWay)
+    {
+        fvVectorMatrix& S = tS.ref();
+        S -= fvm::Sp(Ksum_, U);
+        S += KU_;
+    }
+    return tS;
+}
+
+
+void demCloud::writeTotals()
+{
+    if (!erosion_)
+    {
+        return;
+    }
+    List<scalarList> totals(wallPatches_.size(), scalarList(4, Zero));
+    forAll(wallPatches_, wi)
+    {
+        const erosion::PatchTotals t = erosion_->totals(int(wi));
+        totals[wi][0] = t.shearImpactEnergy;
+        totals[wi][1] = t.erosionVolumeSIEM;
+        totals[wi][2] = t.erosionVolumeFinnie;
+        totals[wi][3] = t.wallImpacts;
+        for (scalar& x : totals[wi]) reduce(x, sumOp<scalar>());
+    }
+    label nP = nParticles();
+    reduce(nP, sumOp<label>());
+    const scalar mIn = returnReduce(massInjected_, sumOp<scalar>());
+    const scalar mOut = returnReduce(massLeft_, sumOp<scalar>());
+    if (Pstream::master() && totalsFile_.valid())
+    {
+        OFstream& os = totalsFile_();
+        os  << mesh_.time().value() << " " << nP << " " << mIn << " " << mOut;
+        for (const scalarList& t : totals)
+        {
+            for (const scalar x : t) os << " " << x;
+        }
+        os  << nl;
+        os.flush();
+    }
+}
+
+
+fileName demCloud::stateFile(const word& timeName) const
+{
+    return mesh_.time().path()/timeName/"uniform"/"demCloud"/"state";
+}
+
+
+void demCloud::readState()
+{
+    const fileName f = stateFile(mesh_.time().timeName());
+    if (!isFile(f))
+    {
+        return;
+    }
+    Info<< "demCloud: restarting from " << f << endl;
+    std::ifstream is(f, std::ios::binary);
+    std::string tag;
+    std::getline(is, tag);
+    if (tag != "demCloud state 2")
+    {
+        FatalErrorInFunction
+            << "File " << f << " is not a demCloud restart state ('" << tag.c_str()
+            << "'); remove it to start the particles afresh" << exit(FatalError);
+    }
+    engine_.load(is);
+    std::string line;
+    std::getline(is, line);   // end of the engine block
+    std::getline(is, line);
+    {
+        std::istringstream ls(line);
+        ls >> massInjected_ >> massLeft_ >> nInjected_ >> nLeft_;
+        forAll(massLeftPatch_, i) ls >> massLeftPatch_[i];
+    }
+    {
+        std::getline(is, line);
+        std::istringstream ls(line);
+        std::size_t n = 0;
+        ls >> n;
+        cell_.resize(n);
+        for (label& c : cell_) ls >> c;
+    }
+    forAll(injectors_, i)
+    {
+        std::getline(is, line);
+        std::istringstream ls(line);
+        injectors_[i].readState(ls);
+    }
+    if (erosion_)
+    {
+        erosion_->readState(is);
+    }
+    if (!is)
+    {
+        FatalErrorInFunction
+            << "Could not read the demCloud restart state " << f
+            << exit(FatalError);
+    }
+    if (cell_.size() != engine_.size())
+    {
+        FatalErrorInFunction
+            << "The demCloud restart state " << f << " holds "
+            << engine_.size() << " particles but " << label(cell_.size())
+            << " cells" << exit(FatalError);
+    }
+}
+
+
+void demCloud::write()
+{
+    const Time& runTime = mesh_.time();
+
+    // Erosion on the wall patches (internal field zero)
+    if (erosion_)
+    {
+        const scalar t = runTime.value();
+        forAll(erosionFields_, fi)
+        {
+            volScalarField& f = erosionFields_[fi];
+            f.primitiveFieldRef() = Zero;
+            volScalarField::Boundary& bf = f.boundaryFieldRef();
+            forAll(bf, patchi)
+            {
+                bf[patchi] = Zero;
+            }
+            forAll(wallPatches_, wi)
+            {
+                const int w = int(wi);
+                std::vector<double> vals;
+                switch (fi)
+                {
+                    case 0: vals = erosion_->shearImpactEnergy(w); break;
+                    case 1: vals = erosion_->erosionVolumeSIEM(w); break;
+                    case 2: vals = erosion_->erosionDepthSIEM(w); break;
+                    case 3: vals = erosion_->erosionVolumeFinnie(w); break;
+                    case 4: vals = erosion_->erosionDepthFinnie(w); break;
+                    case 5: vals = erosion_->wallImpacts(w); break;
+                    case 6:
+                    case 7:
+                        // zero until the averaging window has begun
+                        vals.assign(size_t(erosion_->nFaces(w)), 0.0);
+                        if (t > rateWindowStart_)
+                        {
+                            vals = fi == 6
+                              ? erosion_->erosionRateSIEM(w, t)
+                              : erosion_->erosionRateFinnie(w, t);
+                        }
+                        break;
+                }
+                fvPatchScalarField& pf = bf[wallPatches_[wi]];
+                forAll(pf, facei)
+                {
+                    pf[facei] = vals[facei];
+                }
+            }
+        }
+    }
+
+    writeParticles();
+
+    // Restart state
+    const fileName f = stateFile(runTime.timeName());
+    mkDir(f.path());
+    std::ofstream os(f, std::ios::binary);
+    os << "demCloud state 2\n";
+    engine_.save(os);
+    os << "\n";
+    os.precision(17);
+    os << massInjected_ << " " << massLeft_ << " " << nInjected_ << " " << nLeft_;
+    forAll(massLeftPatch_, i) os << " " << massLeftPatch_[i];
+    os << "\n";
+    // The cells of the particles: a restart locates them exactly as the
+    // uninterrupted run did (a point on a face belongs to either cell)
+    os << cell_.size();
+    for (const label c : cell_) os << " " << c;
+    os << "\n";
+    forAll(injectors_, i)
+    {
+        injectors_[i].writeState(os);
+        os << "\n";
+    }
+    if (erosion_)
+    {
+        erosion_->writeState(os);
+    }
+}
+
+
+void demCloud::writeParticles() const
+{
+    // OpenFOAM's lagrangian format (lagrangian/demCloud), which ParaView's
+    // OpenFOAM reader shows with the fluid and the erosion fields
+    const std::size_t n = engine_.size();
+    passiveParticleCloud cloud(mesh_, "demCloud", IDLList<passiveParticle>());
+    const auto& x = engine_.positions();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        cloud.addParticle(new passiveParticle(mesh_, toFoam(x[i]), cell_[i]));
+    }
+    const Time& runTime = mesh_.time();
+    cloud.writeObject
+    (
+        runTime.writeFormat(), IOstream::currentVersion,
+        runTime.writeCompression(), true
+    );
+
+    IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), label(n));
+    IOField<vector> omega(cloud.fieldIOobject("omega", IOobject::NO_READ), label(n));
+    IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), label(n));
+    IOField<label> id(cloud.fieldIOobject("origId", IOobject::NO_READ), label(n));
+    IOField<label> mat(cloud.fieldIOobject("material", IOobject::NO_READ), label(n));
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        U[i] = toFoam(engine_.velocities()[i]);
+        omega[i] = toFoam(engine_.angularVelocities()[i]);
+        d[i] = 2*engine_.radii()[i];
+        id[i] = label(engine_.ids()[i]);
+        mat[i] = label(engine_.materialIndex()[i]);
+    }
+    U.write(true);
+    omega.write(true);
+    d.write(true);
+    id.write(true);
+    mat.write(true);
+}
+
+
+void demCloud::summary() const
+{
+    label nP = nParticles();
+    reduce(nP, sumOp<label>());
+    Info<< nl << "demCloud summary" << nl
+        << "    particles in the domain  " << nP << nl
+        << "    injected                 "
+        << returnReduce(nInjected_, sumOp<label>()) << " ("
+        << returnReduce(massInjected_, sumOp<scalar>()) << " kg)" << nl
+        << "    left the domain          "
+        << returnReduce(nLeft_, sumOp<label>()) << " ("
+        << returnReduce(massLeft_, sumOp<scalar>()) << " kg)" << nl;
+    forAll(massLeftPatch_, patchi)
+    {
+        const scalar m = returnReduce(massLeftPatch_[patchi], sumOp<scalar>());
+        if (m > 0)
+        {
+            Info<< "        through " << mesh_.boundaryMesh()[patchi].name()
+                << "  " << m << " kg" << nl;
+        }
+    }
+    const scalar tAll = timeForces_ + timeEngine_ + timeLocate_;
+    if (tAll > 0)
+    {
+        Info<< "    particle-steps           " << particleSteps_ << " in "
+            << tAll << " s (" << particleSteps_/tAll << " per s): DEM engine "
+            << timeEngine_ << " s, fluid forces and injection " << timeForces_
+            << " s, cell search " << timeLocate_ << " s" << nl;
+    }
+    if (erosion_)
+    {
+        forAll(wallPatches_, wi)
+        {
+            erosion::PatchTotals t = erosion_->totals(int(wi));
+            Info<< "    " << mesh_.boundaryMesh()[wallPatches_[wi]].name()
+                << ": shear impact energy "
+                << returnReduce(t.shearImpactEnergy, sumOp<scalar>())
+                << " J, erosion volume SIEM "
+                << returnReduce(t.erosionVolumeSIEM, sumOp<scalar>())
+                << " m3, Finnie "
+                << returnReduce(t.erosionVolumeFinnie, sumOp<scalar>())
+                << " m3, impacts "
+                << returnReduce(t.wallImpacts, sumOp<scalar>()) << nl;
+        }
+    }
+    Info<< endl;
+}

@@ -1,0 +1,228 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::demCloud
+
+Description
+    The embedded DEM particle cloud of demErosionFoam and its coupling to the
+    carrier gas (doc/physics.md, section 4), read from constant/demProperties.
+
+    One call of evolve() per CFD step:
+      - locks the fluid fields (U, grad p, void fraction) of the step,
+      - runs n = ceil(dt_CFD/dt_DEM) DEM sub-steps; at each, every particle's
+        fluid force (drag at the interpolated gas velocity, pressure gradient)
+        is evaluated and handed to the engine as an external force, particles
+        are injected and those that left through a non-wall patch removed,
+      - averages the momentum exchange over the sub-steps into a semi-implicit
+        source for the gas (Ksum U - KU: Ksum implicit) and recomputes the void
+        fraction.
+    Every wall patch of the mesh is a DEM wall; the SIEM and Finnie erosion of
+    every wall face is accumulated from the engine's wall-contact records and
+    written as boundary fields at every write time.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloud_H
+#define demCloud_H
+
+#include "fvCFD.H"
+#include "meshSearch.H"
+#include "interpolation.H"
+#include "OFstream.H"
+
+#include "dem/Engine.hpp"
+#include "erosion/ErosionAccumulator.hpp"
+#include "fluidForces/DragLaws.hpp"
+
+#include "particleInjector.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+class demCloud
+{
+public:
+
+    //- How the particles and the gas act on each other
+    enum class couplingMode { oneWay, twoWay, fourWay };
+
+private:
+
+    // References to the carrier
+
+        const fvMesh& mesh_;
+        const volVectorField& U_;
+        const volScalarField& p_;          //!< kinematic [m2/s2]
+        volScalarField& alphac_;
+        const dimensionedVector g_;
+        const scalar rhoF_;               //!< carrier density [kg/m3]
+        const scalar muF_;                //!< carrier dynamic viscosity [Pa s]
+
+    // Settings (constant/demProperties)
+
+        IOdictionary dict_;
+        couplingMode coupling_;
+        bool collisions_;
+        fluid::DragModel drag_;
+        bool pressureGradientForce_;
+        scalar alphaMin_;
+        word interpScheme_;
+        //- Re-interpolate the gas velocity after this fraction of a cell size
+        scalar interpUpdate_;
+        //- Cube root of the cell volumes [m]
+        scalarField cellSize_;
+        scalar dtDemRequested_;           //!< <= 0: automatic
+        scalar dtSafety_;
+        label logInterval_;
+
+    // Particles
+
+        dem::Engine engine_;
+        wordList particleMaterialNames_;
+        //- Wall patches: mesh patch index of engine patch i
+        labelList wallPatches_;
+        //- Engine patch of each mesh patch (-1 if not a wall)
+        labelList engineOfPatch_;
+
+        //- Cell of each engine particle (kept in the engine's order)
+        std::vector<label> cell_;
+        //- Gas velocity interpolated at the particle, and where it was
+        std::vector<vector> Uf_;
+        std::vector<point> xInterp_;
+        meshSearch search_;
+
+        PtrList<particleInjector> injectors_;
+
+    // Erosion
+
+        std::unique_ptr<erosion::ErosionAccumulator> erosion_;
+        scalar rateWindowStart_;
+        PtrList<volScalarField> erosionFields_;
+
+    // Coupling fields
+
+        //- Sum of drag coefficients per unit volume / rho_f [1/s] (implicit part)
+        volScalarField Ksum_;
+        //- Explicit part of the drag source / rho_f [m/s2]
+        volVectorField KU_;
+
+    // Book-keeping
+
+        scalar massInjected_;
+        scalar massLeft_;
+        label nInjected_;
+        label nLeft_;
+        //- Mass that left through each patch
+        scalarList massLeftPatch_;
+        scalar maxOverlapRatio_;
+        label nSubSteps_;
+        //- Integral of the gas momentum source over the mesh [N] (last step)
+        vector gasSource_;
+        //- Drag on all particles, averaged over the last step's sub-steps [N]
+        vector particleDrag_;
+        //- Wall-clock time [s] of the parts of the sub-steps, and their work
+        scalar timeForces_;
+        scalar timeEngine_;
+        scalar timeLocate_;
+        scalar particleSteps_;
+        autoPtr<OFstream> totalsFile_;
+
+    // Private Member Functions
+
+        void readMaterials();
+        void createWalls();
+        void createErosion();
+        void readInjectors();
+        void createErosionFields();
+
+        //- Locate particle i starting from cell hint; -1 when outside the mesh
+        label locate(const point& x, label hint) const;
+
+        //- Locate every particle; remove those outside the mesh (counted at
+        //  the patch nearest to them)
+        void relocate();
+
+        //- Add the particles the injectors deliver over [t, t + dt]
+        void inject(scalar t, scalar dt);
+
+        //- Fluid forces on every particle (drag + pressure gradient); adds
+        //  the drag to the sub-step sums of the gas source when coupled
+        void fluidForces
+        (
+            const interpolation<vector>& UInterp,
+            const volVectorField& gradp,
+            scalarField& KsumStep,
+            vectorField& KUStep,
+            vector& dragSum
+        );
+
+        //- Void fraction from the particle volumes in each cell
+        void updateVoidFraction();
+
+        //- The DEM step for this CFD step
+        scalar demTimeStep() const;
+
+        //- Restart state file of a time
+        fileName stateFile(const word& timeName) const;
+        void readState();
+
+        void writeTotals();
+
+        //- The sub-steps of evolve() (exceptions of the engine propagate)
+        void evolveSteps();
+
+        //- The particles in OpenFOAM's lagrangian format
+        void writeParticles() const;
+
+public:
+
+    //- Construct from the carrier's fields and properties
+    demCloud
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& alphac,
+        const dimensionedVector& g,
+        scalar rhoF,
+        scalar muF
+    );
+
+    ~demCloud() = default;
+
+    // Access
+
+        couplingMode coupling() const { return coupling_; }
+        const dem::Engine& engine() const { return engine_; }
+        label nParticles() const { return label(engine_.size()); }
+
+        //- Implicit momentum source coefficient of the gas [1/s]
+        const volScalarField& Ksum() const { return Ksum_; }
+
+        //- Explicit momentum source of the gas [m/s2]
+        const volVectorField& KU() const { return KU_; }
+
+    // Evolution
+
+        //- Advance the particles over the CFD step that ends at runTime's time
+        void evolve();
+
+        //- The momentum source of the gas, semi-implicit in U (kinematic)
+        tmp<fvVectorMatrix> SU(volVectorField& U) const;
+
+    // Output
+
+        //- Write the erosion fields' values, the particles and the restart
+        //  state (call before runTime.write() at write times)
+        void write();
+
+        //- Summary at the end of the run
+        void summary() const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,447 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "particleInjector.H"
+#include "checkedDictionary.H"
+#include "IFstream.H"
+#include "FlatOutput.H"
+#include "Tuple2.H"
+#include "mathematicalConstants.H"
+
+#include <istream>
+#include <ostream>
+#include <sstream>
+
+using namespace Foam;
+namespace cd = Foam::checkedDictionary;
+
+// * * * * * * * * * * * * * * sizeDistribution  * * * * * * * * * * * * * * //
+
+sizeDistribution::sizeDistribution(const dictionary& dict)
+:
+    kind_(kind::fixed),
+    d_(0),
+    sigma_(0),
+    n_(1),
+    min_(0),
+    max_(0)
+{
+    const word type =
+        cd::getChoice(dict, "type", {"fixed", "normal", "RosinRammler"});
+
+    if (type == "fixed")
+    {
+        cd::checkKeywords(dict, {"type", "d"});
+        d_ = cd::getScalar(dict, "d", cd::positive());
+        min_ = max_ = d_;
+        return;
+    }
+
+    if (type == "normal")
+    {
+        kind_ = kind::normal;
+        cd::checkKeywords
+        (
+            dict, {"type", "d", "standardDeviation", "minDiameter", "maxDiameter"}
+        );
+        d_ = cd::getScalar(dict, "d", cd::positive());
+        sigma_ = cd::getScalar(dict, "standardDeviation", cd::nonNegative());
+    }
+    else
+    {
+        kind_ = kind::RosinRammler;
+        cd::checkKeywords(dict, {"type", "d", "n", "minDiameter", "maxDiameter"});
+        d_ = cd::getScalar(dict, "d", cd::positive());
+        n_ = cd::getScalar(dict, "n", cd::positive());
+    }
+
+    min_ = cd::getScalar(dict, "minDiameter", cd::positive());
+    max_ = cd::getScalar(dict, "maxDiameter", cd::positive());
+    if (max_ < min_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxDiameter = " << max_ << " is below minDiameter = " << min_
+            << " in " << dict.name() << nl
+            << "    allowed: minDiameter <= maxDiameter" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+scalar sizeDistribution::sample(std::mt19937_64& rng) const
+{
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    switch (kind_)
+    {
+        case kind::fixed:
+            return d_;
+
+        case kind::normal:
+        {
+            // Truncated normal by rejection (a handful of draws for any
+            // sensible window around the mean)
+            std::normal_distribution<double> nd(d_, sigma_);
+            for (int i = 0; i < 1000; ++i)
+            {
+                const scalar d = nd(rng);
+                if (d >= min_ && d <= max_) return d;
+            }
+            return min(max(d_, min_), max_);
+        }
+
+        case kind::RosinRammler:
+        {
+            // Inverse of the truncated CDF F(d) = 1 - exp(-(d/d0)^n)
+            const scalar Fmin = 1 - std::exp(-std::pow(min_/d_, n_));
+            const scalar Fmax = 1 - std::exp(-std::pow(max_/d_, n_));
+            const scalar F = Fmin + u01(rng)*(Fmax - Fmin);
+            return min(max(d_*std::pow(-std::log(1 - F), 1/n_), min_), max_);
+        }
+    }
+    return d_;
+}
+
+
+// * * * * * * * * * * * * * * particleInjector  * * * * * * * * * * * * * * //
+
+particleInjector::particleInjector
+(
+    const word& name,
+    const fvMesh& mesh,
+    label material,
+    scalar density,
+    unsigned seed
+)
+:
+    name_(name),
+    mesh_(mesh),
+    material_(material),
+    density_(density),
+    rng_(seed + 7919u*unsigned(Pstream::myProcNo())),
+    massInjected_(0)
+{}
+
+
+autoPtr<particleInjector> particleInjector::New
+(
+    const word& name,
+    const dictionary& dict,
+    const fvMesh& mesh,
+    label material,
+    scalar density
+)
+{
+    const word type = cd::getChoice(dict, "type", {"patch", "positions"});
+    if (type == "patch")
+    {
+        return autoPtr<particleInjector>
+        (
+            new patchInjector(name, dict, mesh, material, density)
+        );
+    }
+    return autoPtr<particleInjector>
+    (
+        new positionsInjector(name, dict, mesh, material, density)
+    );
+}
+
+
+void particleInjector::writeState(std::ostream& os) const
+{
+    os << rng_ << ' ' << massInjected_;
+}
+
+
+void particleInjector::readState(std::istream& is)
+{
+    is >> rng_ >> massInjected_;
+}
+
+
+// * * * * * * * * * * * * * * * patchInjector  * * * * * * * * * * * * * * * //
+
+patchInjector::patchInjector
+(
+    const word& name,
+    const dictionary& dict,
+    const fvMesh& mesh,
+    label material,
+    scalar density
+)
+:
+    particleInjector
+    (
+        name, mesh, material, density,
+        unsigned(dict.getOrDefault<label>("seed", 1))
+    ),
+    patch_(-1),
+    massFlowRate_(0),
+    start_(0),
+    duration_(0),
+    sizes_(cd::subDict(dict, "sizeDistribution")),
+    fluidVelocity_(false),
+    velocity_(Zero),
+    carry_(0),
+    nextD_(-1)
+{
+    cd::checkKeywords
+    (
+        dict,
+        {
+            "type", "patch", "material", "massFlowRate", "start", "duration",
+            "sizeDistribution", "velocity", "seed"
+        }
+    );
+
+    const word patchName = dict.get<word>("patch");
+    patch_ = mesh.boundaryMesh().findPatchID(patchName);
+    if (patch_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown patch '" << patchName << "' in "
+            << dict.name() << nl
+            << "    patches of the mesh: "
+            << flatOutput(mesh.boundaryMesh().names()) << nl
+            << exit(FatalIOError);
+    }
+    massFlowRate_ = cd::getScalar(dict, "massFlowRate", cd::nonNegative());
+    start_ = cd::getScalar(dict, "start", cd::nonNegative(), 0);
+    duration_ = cd::getScalar(dict, "duration", cd::positive(), GREAT);
+
+    // velocity: 'fluid' or a vector
+    const entry& ve = dict.lookupEntry("velocity", keyType::LITERAL);
+    ITstream& vs = ve.stream();
+    const token first(vs);
+    if (first.isWord() && first.wordToken() == "fluid")
+    {
+        fluidVelocity_ = true;
+    }
+    else
+    {
+        velocity_ = dict.get<vector>("velocity");
+    }
+
+    // This processor's share of the patch
+    const polyPatch& pp = mesh.boundaryMesh()[patch_];
+    const scalarField& magSf = mesh.magSf().boundaryField()[patch_];
+    cumulativeArea_.setSize(pp.size());
+    scalar a = 0;
+    forAll(magSf, i)
+    {
+        a += magSf[i];
+        cumulativeArea_[i] = a;
+    }
+    const scalar aTotal = returnReduce(a, sumOp<scalar>());
+    if (aTotal <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Patch '" << patchName << "' has no area to inject through ("
+            << dict.name() << ")" << exit(FatalIOError);
+    }
+    massFlowRate_ *= a/aTotal;
+}
+
+
+void patchInjector::inject
+(
+    scalar t,
+    scalar dt,
+    const volVectorField& U,
+    const acceptFunction& accept,
+    std::vector<newParticle>& out
+)
+{
+    // Overlap of [t, t + dt] with the injection window
+    const scalar t0 = max(t, start_);
+    const scalar t1 = min(t + dt, start_ + duration_);
+    if (t1 <= t0 || massFlowRate_ <= 0 || cumulativeArea_.empty())
+    {
+        return;
+    }
+    carry_ += massFlowRate_*(t1 - t0);
+
+    const vectorField& Uw = U.boundaryField()[patch_];
+    const scalar pi = constant::mathematical::pi;
+
+    for (;;)
+    {
+        if (nextD_ < 0) nextD_ = sizes_.sample(rng_);
+        const scalar m = density_*pi/6*pow3(nextD_);
+        if (carry_ < 0.5*m) break;      // deliver when half a particle is owed
+        const scalar d = nextD_;
+
+        // A face by area, then a point uniformly on it (fan of triangles), one
+        // radius inside; drawn again while the particle would touch a wall
+        point x(Zero);
+        label celli = -1;
+        label fi = -1;
+        for (int attempt = 0; attempt < 100 && celli < 0; ++attempt)
+        {
+            drawPoint(d, x, celli, fi);
+            if (celli >= 0 && !accept(x, d, celli)) celli = -1;
+        }
+        if (celli < 0)
+        {
+            break;    // no room now: the mass stays owed
+        }
+        carry_ -= m;
+        massInjected_ += m;
+        nextD_ = -1;
+        out.push_back({x, d, fluidVelocity_ ? Uw[fi] : velocity_, celli});
+    }
+}
+
+
+void patchInjector::drawPoint(scalar d, point& x, label& celli, label& fi)
+{
+    const polyPatch& pp = mesh_.boundaryMesh()[patch_];
+    const pointField& pts = mesh_.points();
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    {
+        const scalar pick = u01(rng_)*cumulativeArea_.last();
+        fi = label
+        (
+            std::lower_bound
+            (
+                cumulativeArea_.begin(), cumulativeArea_.end(), pick
+            ) - cumulativeArea_.begin()
+        );
+        fi = min(fi, pp.size() - 1);
+        const face& f = pp[fi];
+        scalarList triArea(f.size() - 2);
+        scalar aSum = 0;
+        for (label k = 1; k + 1 < f.size(); ++k)
+        {
+            aSum += 0.5*mag
+            (
+                (pts[f[k]] - pts[f[0]]) ^ (pts[f[k + 1]] - pts[f[0]])
+            );
+            triArea[k - 1] = aSum;
+        }
+        const scalar pt = u01(rng_)*aSum;
+        label k = 0;
+        while (k + 1 < triArea.size() && triArea[k] < pt) ++k;
+        const point& a = pts[f[0]];
+        const point& b = pts[f[k + 1]];
+        const point& c = pts[f[k + 2]];
+        scalar r1 = u01(rng_);
+        scalar r2 = u01(rng_);
+        if (r1 + r2 > 1)
+        {
+            r1 = 1 - r1;
+            r2 = 1 - r2;
+        }
+        const point onFace = a + r1*(b - a) + r2*(c - a);
+
+        // One radius (and a little) inside the domain
+        const vector nOut = pp.faceNormals()[fi];
+        x = onFace - nOut*(0.5*d*1.01);
+        celli = pp.faceCells()[fi];
+        if (!mesh_.pointInCell(x, celli, polyMesh::FACE_DIAG_TRIS))
+        {
+            celli = mesh_.findCell(x);   // -1: face too small for the particle
+        }
+    }
+}
+
+
+void patchInjector::writeState(std::ostream& os) const
+{
+    particleInjector::writeState(os);
+    os << ' ' << carry_ << ' ' << nextD_;
+}
+
+
+void patchInjector::readState(std::istream& is)
+{
+    particleInjector::readState(is);
+    is >> carry_ >> nextD_;
+}
+
+
+// * * * * * * * * * * * * * * positionsInjector  * * * * * * * * * * * * * * //
+
+positionsInjector::positionsInjector
+(
+    const word& name,
+    const dictionary& dict,
+    const fvMesh& mesh,
+    label material,
+    scalar density
+)
+:
+    particleInjector(name, mesh, material, density, 1u),
+    file_(dict.get<fileName>("file")),
+    velocity_(dict.getOrDefault<vector>("velocity", Zero)),
+    done_(false)
+{
+    cd::checkKeywords(dict, {"type", "file", "material", "velocity"});
+    file_.expand();
+    if (!file_.isAbsolute())
+    {
+        file_ = mesh.time().path()/file_;
+    }
+    if (!isFile(file_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Particle positions file " << file_ << " (keyword 'file' in "
+            << dict.name() << ") does not exist" << exit(FatalIOError);
+    }
+}
+
+
+void positionsInjector::inject
+(
+    scalar, scalar, const volVectorField&, const acceptFunction& accept,
+    std::vector<newParticle>& out
+)
+{
+    if (done_) return;
+    done_ = true;
+
+    IFstream is(file_);
+    List<Tuple2<point, scalar>> list(is);
+    const scalar pi = constant::mathematical::pi;
+    forAll(list, i)
+    {
+        const point& x = list[i].first();
+        const scalar d = list[i].second();
+        if (!(d > 0))
+        {
+            FatalIOErrorInFunction(is)
+                << "Particle " << i << " of " << file_ << " has diameter " << d
+                << nl << "    allowed range: (0, inf)" << exit(FatalIOError);
+        }
+        // Each processor takes the particles inside its part of the mesh
+        const label celli = mesh_.findCell(x);
+        if (celli < 0) continue;
+        if (!accept(x, d, celli))
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " of " << file_ << " at " << x
+                << " (d = " << d << ") overlaps a wall" << nl
+                << "    move it at least d/2 away from the walls"
+                << exit(FatalError);
+        }
+        massInjected_ += density_*pi/6*pow3(d);
+        out.push_back({x, d, velocity_, celli});
+    }
+}
+
+
+void positionsInjector::writeState(std::ostream& os) const
+{
+    particleInjector::writeState(os);
+    os << ' ' << int(done_);
+}
+
+
+void positionsInjector::readState(std::istream& is)
+{
+    particleInjector::readState(is);
+    int d = 0;
+    is >> d;
+    done_ = d != 0;
+}

@@ -1,0 +1,246 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::particleInjector
+
+Description
+    Where new particles come from, one entry of the 'injection' dictionary of
+    constant/demProperties:
+
+    \verbatim
+    injection
+    {
+        feed                           // a name of the user's
+        {
+            type            patch;     // through a patch at a mass flow rate
+            patch           inlet;
+            material        sand;
+            massFlowRate    0.002;     // [kg/s]
+            start           0;         // [s]
+            duration        1;         // [s]
+            sizeDistribution
+            {
+                type        RosinRammler;   // fixed | normal | RosinRammler
+                d           225e-6;         // [m] (RosinRammler: size parameter)
+                n           3.5;            // RosinRammler spread
+                minDiameter 150e-6;
+                maxDiameter 300e-6;
+            }
+            velocity        fluid;     // the gas velocity at the patch, or
+                                       // a vector: velocity (25 0 0);
+        }
+        bed
+        {
+            type            positions; // once, at the start of the run
+            file            "constant/particlePositions";  // ((x y z) d) list
+            material        glass;
+            velocity        (0 0 0);
+        }
+    }
+    \endverbatim
+
+    In a decomposed run every processor injects the share of the mass flow
+    rate that its part of the patch area carries.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleInjector_H
+#define particleInjector_H
+
+#include "fvCFD.H"
+
+#include <functional>
+#include <iosfwd>
+#include <random>
+#include <vector>
+
+namespace Foam
+{
+
+//- Particle diameters drawn from a distribution
+class sizeDistribution
+{
+public:
+    enum class kind { fixed, normal, RosinRammler };
+
+private:
+    kind kind_;
+    scalar d_;        //!< fixed: the diameter; normal: the mean; RR: size parameter
+    scalar sigma_;    //!< normal: standard deviation
+    scalar n_;        //!< RosinRammler: spread parameter
+    scalar min_;
+    scalar max_;
+
+public:
+    explicit sizeDistribution(const dictionary& dict);
+
+    //- One diameter [m]
+    scalar sample(std::mt19937_64& rng) const;
+
+    //- Smallest and largest diameter that can be drawn [m]
+    scalar minDiameter() const { return kind_ == kind::fixed ? d_ : min_; }
+    scalar maxDiameter() const { return kind_ == kind::fixed ? d_ : max_; }
+};
+
+
+class particleInjector
+{
+public:
+
+    //- A particle to be inserted
+    struct newParticle
+    {
+        point x;
+        scalar d;
+        vector v;
+        label cell;
+    };
+
+    //- Whether a particle of diameter d may go to x in cell (clear of walls)
+    using acceptFunction = std::function<bool(const point&, scalar, label)>;
+
+protected:
+
+    const word name_;
+    const fvMesh& mesh_;
+    label material_;
+    scalar density_;
+    std::mt19937_64 rng_;
+    scalar massInjected_;
+
+public:
+
+    particleInjector
+    (
+        const word& name,
+        const fvMesh& mesh,
+        label material,
+        scalar density,
+        unsigned seed
+    );
+
+    virtual ~particleInjector() = default;
+
+    //- Select by the entry's 'type'
+    static autoPtr<particleInjector> New
+    (
+        const word& name,
+        const dictionary& dict,
+        const fvMesh& mesh,
+        label material,
+        scalar density
+    );
+
+    const word& name() const { return name_; }
+    label material() const { return material_; }
+    scalar massInjected() const { return massInjected_; }
+
+    //- The particles to insert over the interval [t, t + dt]
+    virtual void inject
+    (
+        scalar t,
+        scalar dt,
+        const volVectorField& U,
+        const acceptFunction& accept,
+        std::vector<newParticle>& out
+    ) = 0;
+
+    //- Smallest diameter of the particles still to come [m] (0: none), for
+    //  the DEM time step
+    virtual scalar minDiameterToCome() const = 0;
+
+    //- Restart state (random generator, carried mass, ...)
+    virtual void writeState(std::ostream& os) const;
+    virtual void readState(std::istream& is);
+};
+
+
+//- Through a patch at a mass flow rate
+class patchInjector
+:
+    public particleInjector
+{
+    label patch_;
+    scalar massFlowRate_;    //!< of this processor's share of the patch
+    scalar start_;
+    scalar duration_;
+    sizeDistribution sizes_;
+    bool fluidVelocity_;
+    vector velocity_;
+    //- Cumulative area of the local patch faces, for area-weighted sampling
+    scalarList cumulativeArea_;
+    //- Mass still owed from earlier intervals (negative: delivered ahead)
+    scalar carry_;
+    //- Diameter drawn but not yet delivered (kept so the size sequence is
+    //  independent of the time step)
+    scalar nextD_;
+
+    //- A point one radius inside a face drawn by area; celli = -1 when the
+    //  point is outside the mesh
+    void drawPoint(scalar d, point& x, label& celli, label& fi);
+
+public:
+    patchInjector
+    (
+        const word& name,
+        const dictionary& dict,
+        const fvMesh& mesh,
+        label material,
+        scalar density
+    );
+
+    virtual void inject
+    (
+        scalar t, scalar dt, const volVectorField& U,
+        const acceptFunction& accept,
+        std::vector<newParticle>& out
+    );
+
+    virtual scalar minDiameterToCome() const
+    {
+        return massFlowRate_ > 0 ? sizes_.minDiameter() : 0;
+    }
+
+    virtual void writeState(std::ostream& os) const;
+    virtual void readState(std::istream& is);
+};
+
+
+//- Once, from a list of positions and diameters
+class positionsInjector
+:
+    public particleInjector
+{
+    fileName file_;
+    vector velocity_;
+    bool done_;
+
+public:
+    positionsInjector
+    (
+        const word& name,
+        const dictionary& dict,
+        const fvMesh& mesh,
+        label material,
+        scalar density
+    );
+
+    virtual void inject
+    (
+        scalar t, scalar dt, const volVectorField& U,
+        const acceptFunction& accept,
+        std::vector<newParticle>& out
+    );
+
+    //- Inserted at the first step, before the time step is chosen
+    virtual scalar minDiameterToCome() const { return 0; }
+
+    virtual void writeState(std::ostream& os) const;
+    virtual void readState(std::istream& is);
+};
+
+} // End namespace Foam
+
+#endif
