@@ -1,9 +1,9 @@
-// Contact mechanics of SPEC section 1: every formula lives here, once.
+// Contact mechanics of doc/physics.md section 1: every formula lives here, once.
 //   1.1 effective properties            -> effectiveRadius/Mass/Modulus/ShearModulus
 //   1.2 Hertz-Mindlin no-slip (default) -> NormalLaw::HertzMindlin in contactForce()
 //   1.3 linear spring-dashpot           -> NormalLaw::LinearSpringDashpot
 //   1.4 rolling resistance (model A)    -> rollingTorque()
-//   Hertz impact theory (SPEC section 5, used by the time-step rules and the tests)
+//   Hertz impact theory (doc/physics.md section 5, used by the time-step rules and the tests)
 // The functions are inline and branch on small enums, so that the engine's flat
 // contact loops call no virtual function per contact.
 #pragma once
@@ -20,22 +20,22 @@ namespace dem {
 //- Normal (and matching tangential) law of a material pair.
 enum class NormalLaw : std::uint8_t
 {
-    HertzMindlin,        //!< SPEC 1.2 (default)
-    LinearSpringDashpot  //!< SPEC 1.3
+    HertzMindlin,        //!< physics 1.2 (default)
+    LinearSpringDashpot  //!< physics 1.3
 };
 
 //- Rolling resistance of a material pair (off unless asked for).
 enum class RollingLaw : std::uint8_t
 {
     None,
-    ConstantTorque       //!< SPEC 1.4, Ai et al. (2011) model A
+    ConstantTorque       //!< physics 1.4, Ai et al. (2011) model A
 };
 
 namespace contact {
 
 constexpr double pi = 3.14159265358979323846;
 
-// ---------------------------------------------------------------- SPEC 1.1 --
+// ---------------------------------------------------------------- physics 1.1 --
 
 //- 1/R* = 1/R_i + 1/R_j. A wall is passed as rj <= 0 (infinite radius).
 inline double effectiveRadius(double ri, double rj)
@@ -80,7 +80,7 @@ struct PairCoefficients
     double mu = 0;          //!< sliding friction
     double muR = 0;         //!< rolling friction
 
-    // Hertz-Mindlin (SPEC 1.2)
+    // Hertz-Mindlin (physics 1.2)
     double Estar = 0;       //!< E*
     double Gstar = 0;       //!< G*
     double twoEstar = 0;    //!< S_n = 2 E* sqrt(R* delta)
@@ -88,14 +88,14 @@ struct PairCoefficients
     double dampN = 0;       //!< 2 sqrt(5/6)|beta|: F_n^d = dampN sqrt(S_n m*)|v_n|
     double dampT = 0;       //!< 2 sqrt(5/6)|beta| sqrt(S_t/S_n)
 
-    // linear spring-dashpot (SPEC 1.3)
+    // linear spring-dashpot (physics 1.3)
     double kn = 0;          //!< normal stiffness [N/m]
     double kt = 0;          //!< tangential stiffness [N/m]
     double etaN = 0;        //!< eta_n = etaN sqrt(m*)
     double etaT = 0;        //!< eta_t = etaT sqrt(m*)
 };
 
-//- Fill the Hertz-Mindlin and linear coefficients (SPEC 1.2, 1.3).
+//- Fill the Hertz-Mindlin and linear coefficients (physics 1.2, 1.3).
 //  ktOverKn: linear tangential/normal stiffness ratio (2/7 by default).
 inline PairCoefficients makePairCoefficients
 (
@@ -136,7 +136,7 @@ struct ContactForce
 };
 
 //- Rotate a tangential displacement into the tangent plane of normal n keeping
-//  its length (SPEC 1.2: "rotated into the current tangent plane every step").
+//  its length (physics 1.2: "rotated into the current tangent plane every step").
 //  With s = xi.n and q = s^2/|xi|^2 (the squared sine of the tilt of the plane
 //  since the last step, tiny in practice) the length factor 1/sqrt(1 - q) is
 //  evaluated by its series to O(q^3) when q < 1e-4 (error < 1e-12).
@@ -154,7 +154,7 @@ inline void rotateIntoPlane(V& xi, const Vec3& n)
         xi *= 1/std::sqrt(1 - q);
 }
 
-//- Normal + tangential force of one contact (SPEC 1.2 or 1.3).
+//- Normal + tangential force of one contact (physics 1.2 or 1.3).
 //  n: unit normal towards body i; delta > 0: overlap; vrel: contact-point velocity
 //  of i relative to j; xi: tangential displacement (in/out), advanced by
 //  vt*dtHistory; rStar, mStar: effective radius and mass.
@@ -191,7 +191,7 @@ inline ContactForce contactForce
 
     ContactForce out;
     // Damping opposes the normal relative motion: repulsive while approaching
-    // (vn < 0), attractive while separating. No clamp (SPEC 1.2).
+    // (vn < 0), attractive while separating. No clamp (physics 1.2).
     out.fn = fnElastic - etaN*vn;
 
     // Tangential spring + dashpot with Coulomb limit.
@@ -210,7 +210,7 @@ inline ContactForce contactForce
     return out;
 }
 
-// ----------------------------------------------------------------- SPEC 1.4 --
+// ----------------------------------------------------------------- physics 1.4 --
 
 //- Constant directional rolling torque on i: M_r = -mu_r R* |F_n| w_rel/|w_rel|,
 //  w_rel = w_i - w_j. The torque is limited so that within one step it cannot
@@ -245,7 +245,7 @@ inline double hertzPeakForce(double mStar, double rStar, double Estar, double v)
     return 4.0/3.0*Estar*std::sqrt(rStar)*d*std::sqrt(d);
 }
 
-//- Contact duration (SPEC 1.6): t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)
+//- Contact duration (physics 1.6): t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)
 inline double hertzContactTime(double mStar, double rStar, double Estar, double v)
 {
     return 2.868*std::pow(mStar*mStar/(rStar*Estar*Estar*v), 0.2);
@@ -259,7 +259,7 @@ inline double linearContactTime(double mStar, double kn, double e)
     return pi/(std::sqrt(kn/mStar)*std::sqrt(1 - b*b));
 }
 
-//- Rayleigh time (SPEC 1.6): T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766),
+//- Rayleigh time (physics 1.6): T_R = pi R sqrt(rho/G)/(0.1631 nu + 0.8766),
 //  G = E/(2(1 + nu)).
 inline double rayleighTime(double R, double rho, double E, double nu)
 {

@@ -56,7 +56,7 @@ struct EngineSettings
     TimeStepRules timeStep;
 };
 
-//- Random insertion in an axis-aligned box without overlaps (SPEC: insertion).
+//- Random insertion in an axis-aligned box without overlaps.
 struct RandomInsertion
 {
     Vec3 boxMin = Vec3::Zero(), boxMax = Vec3::Zero();  //!< centres stay >= r inside
@@ -162,7 +162,7 @@ public:
     //  (and after every insertion or material change).
     void setTimeStep(double dt);
     double timeStep() const { return dt_; }
-    //- The largest stable step for the loaded materials and particles (SPEC 1.6).
+    //- The largest stable step for the loaded materials and particles (physics 1.6).
     TimeStepLimit stableTimeStep() const;
     //- The same, as if particles of radius minRadius[m] of material m were
     //  present too (particles about to be inserted); entries <= 0 are ignored

@@ -17,7 +17,7 @@ struct Material
     double density = 0;        //!< rho [kg/m^3], > 0
 };
 
-//- Contact properties of one pair of materials (SPEC 1.1-1.4).
+//- Contact properties of one pair of materials (physics 1.1-1.4).
 struct PairProperties
 {
     double restitution = 0.5;        //!< e in (0, 1]

@@ -1,4 +1,4 @@
-// Time-step rules of SPEC 1.6.
+// Time-step rules of physics 1.6.
 #pragma once
 
 #include <string>

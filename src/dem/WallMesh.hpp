@@ -1,4 +1,4 @@
-// Rigid walls made of triangles (SPEC 1.5). Every triangle remembers the wall
+// Rigid walls made of triangles (physics 1.5). Every triangle remembers the wall
 // patch and the face of that patch it was cut from (polygons are fanned). The
 // mesh also knows its topology (welded vertices, edges, whether an edge joins a
 // smooth surface) so that the engine can turn the per-triangle contacts of a

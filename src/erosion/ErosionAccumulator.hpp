@@ -1,6 +1,6 @@
 // Per-face erosion bookkeeping of the wall patches: a dem::WallContactObserver that
-// integrates the shear impact energy (SIEM, SPEC 3) of every particle-wall contact and
-// evaluates Finnie's model (SPEC 2) once per impingement, and keeps the SPEC 3.3 fields.
+// integrates the shear impact energy (SIEM, physics 3) of every particle-wall contact and
+// evaluates Finnie's model (physics 2) once per impingement, and keeps the physics 3.3 fields.
 //
 // Bookkeeping (why no face ever goes negative):
 //   * Every live contact (keyed by dem::WallContact::contactId) keeps, per face it has
@@ -155,7 +155,7 @@ public:
     const Models& models() const { return models_; }
     const WallMaterial& material(int patch) const;
 
-    // Fields of one patch (SPEC 3.3), one value per face, all >= 0
+    // Fields of one patch (physics 3.3), one value per face, all >= 0
 
     std::vector<double> shearImpactEnergy(int patch, Report r = Report::includingPending) const;
     std::vector<double> erosionVolumeSIEM(int patch, Report r = Report::includingPending) const;

@@ -1,4 +1,4 @@
-// Finnie's ductile cutting model for spheres (SPEC section 2, seed eqs. 4-6).
+// Finnie's ductile cutting model for spheres (doc/physics.md section 2, seed eqs. 4-6).
 // All formulas of the model live here; tests: tests/unit/erosion/FinnieTest.cpp.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Shear impact energy model (SIEM, SPEC section 3): the per-step shear impact power and
+// Shear impact energy model (SIEM, doc/physics.md section 3): the per-step shear impact power and
 // the rigid-body reference values it is checked against. The bookkeeping over
 // contacts and faces is in erosion/ErosionAccumulator.hpp.
 // Tests: tests/unit/erosion/SiemTest.cpp (synthetic), SiemDemTest.cpp (DEM-driven).
@@ -37,7 +37,7 @@ inline double shearImpactPower
 
 //- Rigid-body frictional work of a sphere (I = 2/5 m R^2, no initial spin) that hits a
 //  rigid plane with normal approach speed vn > 0 and tangential speed vt >= 0,
-//  restitution e and friction mu (SPEC 3.2):
+//  restitution e and friction mu (physics 3.2):
 //  gross sliding through the whole impact (vt >= 7/2 mu (1+e) vn):
 //      E_s = mu (1+e) m vn [vt - 7/4 mu (1+e) vn]
 //  otherwise the contact point stops slipping (ends rolling):

@@ -1,4 +1,4 @@
-// Drag laws of unresolved CFD-DEM (SPEC 4.2), plain C++17.
+// Drag laws of unresolved CFD-DEM (physics 4.2), plain C++17.
 //
 // Every law is written as a drag coefficient K [kg/s] such that the drag on one
 // particle is F_d = K (U - v), U the fluid velocity at the particle, v the particle

@@ -1,4 +1,4 @@
-# Calibration study of SPEC 3.4 (E_Finnie / E_s of single impacts); run with ./Allrun.
+# Calibration study of physics 3.4 (E_Finnie / E_s of single impacts); run with ./Allrun.
 if(TARGET demEngine AND TARGET erosionModels)
   add_executable(impingement impingement.cpp)
   target_include_directories(impingement PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/erosion)

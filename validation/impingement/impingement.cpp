@@ -1,4 +1,4 @@
-// Calibration study of SPEC 3.4: single spheres against a flat triangulated steel wall,
+// Calibration study of physics 3.4: single spheres against a flat triangulated steel wall,
 // run by the DEM engine and observed by the erosion accumulator, for angles 5-90 deg,
 // speeds 5, 20, 60 m/s, two sizes, three friction coefficients and e = 1.0, 0.9, 0.5.
 // Writes ratio.csv and prints the summary deviations (the last two lines are the
@@ -22,7 +22,7 @@ bool inSlidingRange(double angleDeg, double mu)
     return std::tan(angleDeg*pi/180.0) < 1.0/(7.0*mu);
 }
 
-//- Rigid-body E_Finnie / E_s at angle alpha (SPEC 3.2).
+//- Rigid-body E_Finnie / E_s at angle alpha (physics 3.2).
 double rigidRatio(double alpha, double mu, double e)
 {
     const double m = 1.0, v = 1.0;

@@ -1,4 +1,4 @@
-// The formulas of dem/ContactLaws.hpp against SPEC section 1, evaluated by hand.
+// The formulas of dem/ContactLaws.hpp against doc/physics.md section 1, evaluated by hand.
 #include "dem/ContactLaws.hpp"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ TEST(ContactLaws, BetaFromRestitution)
     EXPECT_LT(betaFromRestitution(0.1), 0.0);
 }
 
-// Hertz force and stiffness at a given overlap (SPEC 1.2), no motion, no history.
+// Hertz force and stiffness at a given overlap (physics 1.2), no motion, no history.
 TEST(ContactLaws, HertzNormalAndTangentialStiffness)
 {
     const PairCoefficients c = makePairCoefficients(70e9, 0.3, 70e9, 0.3, 0.8, 0.5, 0,
@@ -69,7 +69,7 @@ TEST(ContactLaws, HistoryRotation)
     EXPECT_NEAR(xi.dot(n), 0, 1e-12);
 }
 
-// Linear law: F_n = k_n delta + eta_n v_n with eta_n from SPEC 1.3.
+// Linear law: F_n = k_n delta + eta_n v_n with eta_n from physics 1.3.
 TEST(ContactLaws, LinearSpringDashpot)
 {
     const double kn = 1e5, e = 0.5, ms = 2e-3;

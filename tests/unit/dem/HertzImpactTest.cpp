@@ -1,4 +1,4 @@
-// Hertz normal impacts of SPEC section 5 (Chung & Ooi 2011, tests 1 and 2):
+// Hertz normal impacts of doc/physics.md section 5 (Chung & Ooi 2011, tests 1 and 2):
 // peak force, maximum overlap and contact duration against Hertz theory.
 //
 // Tolerance 2 %: the theory is exact for the elastic Hertz law (e = 1); the
@@ -38,7 +38,7 @@ TEST(HertzImpact, TwoGlassSpheres)
     const double fMax = contact::hertzPeakForce(mStar, rStar, Estar, 2*v);
     const double tc = contact::hertzContactTime(mStar, rStar, Estar, 2*v);
 
-    // Theory against the numbers quoted in SPEC section 5.
+    // Theory against the numbers quoted in doc/physics.md section 5.
     EXPECT_NEAR(fMax/10.7e3, 1, 0.02);
     EXPECT_NEAR(dMax/274e-6, 1, 0.02);
     EXPECT_NEAR(tc/40e-6, 1, 0.02);

@@ -1,10 +1,10 @@
-// Oblique impact of a sphere on a plane (Chung & Ooi 2011, test 4; SPEC section
+// Oblique impact of a sphere on a plane (Chung & Ooi 2011, test 4; doc/physics.md section
 // 5): in the gross-sliding range tan(theta) >= 3.5 mu (1 + e) the tangential
 // restitution of the centre velocity is 1 - mu (1 + e)/tan(theta) and the
 // rebound spin is 5 mu (1 + e) v_n/(2 R) (rigid-body impulse theory).
 //
 // Tolerance 3 % (required). Deviations from rigid-body theory come from the
-// attractive damping end (negligible at e = 0.98: SPEC quotes 0.1 % extra normal
+// attractive damping end (negligible at e = 0.98: doc/physics.md quotes 0.1 % extra normal
 // impulse at e = 0.9), the contact arm a = R - delta/2 (delta/R ~ 0.2 %) and the
 // time resolution (dt = t_c/400).
 #include "TestScenes.hpp"

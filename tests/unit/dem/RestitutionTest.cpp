@@ -1,4 +1,4 @@
-// Measured restitution equals the input e (SPEC 1.2 and section 5) for sphere-
+// Measured restitution equals the input e (physics 1.2 and section 5) for sphere-
 // sphere and sphere-wall impacts, Hertz-Mindlin and linear spring-dashpot.
 //
 // Tolerance 1 % (required by the specification). With the attractive damping

@@ -105,7 +105,7 @@ TEST(Validation, RandomInsertionTooDense)
     expectHas(errorOf([&] { eng.insertRandom(ins); }), {"placed only", "of 1000", "volume fraction"});
 }
 
-// The time-step rules of SPEC 1.6: the engine refuses dt above the limit and
+// The time-step rules of physics 1.6: the engine refuses dt above the limit and
 // names value, limit and reason; warnOnly reports through the handler.
 TEST(Validation, TimeStepLimit)
 {

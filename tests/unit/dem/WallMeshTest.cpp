@@ -237,7 +237,7 @@ TEST(WallMesh, MovingWallDragsSphere)
     EXPECT_NEAR(eng.wallContacts()[0].relVelocity.x(), 0, 1e-3*u);  // rolling: no slip
 }
 
-// Rolling resistance (SPEC 1.4): a rolling sphere decelerates at 5/7 mu_r g,
+// Rolling resistance (physics 1.4): a rolling sphere decelerates at 5/7 mu_r g,
 // stops after v0^2/(2 * 5/7 mu_r g) and stays at rest (no torque flip-flop).
 // Tolerance 2 % (contact arm R - delta/2 and the spin-up transient).
 TEST(WallMesh, RollingResistanceStopsSphere)

@@ -1,4 +1,4 @@
-// Finnie's f(alpha) for spheres (src/erosion/Finnie.hpp, SPEC 2).
+// Finnie's f(alpha) for spheres (src/erosion/Finnie.hpp, physics 2).
 #include "erosion/Error.hpp"
 #include "erosion/Finnie.hpp"
 

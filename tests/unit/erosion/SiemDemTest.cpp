@@ -14,7 +14,7 @@ using namespace erosion_dem;
 // mu (1+e) m v_n [v_t - 7/4 mu (1+e) v_n] within 2 %. The DEM departs from the rigid
 // body through the elastic tangential compliance (a short stick phase at the start and
 // end of the contact, when mu F_n is small), the attractive end of the damped normal
-// force (SPEC 1.2: +0.1 % normal impulse at e = 0.9) and time discretisation
+// force (physics 1.2: +0.1 % normal impulse at e = 0.9) and time discretisation
 // (100 steps per contact). For e = 1, E_Finnie / E_s = 0.25 within 0.01 (0.25 is exact
 // for the rigid body; the same 2 % on E_s gives 0.005).
 TEST(SiemDem, GrossSlidingImpactMatchesRigidBody)

@@ -120,7 +120,7 @@ TEST(Siem, RigidImpactMatchesFrictionalWork)
                 EXPECT_EQ(r.faceEnergy, r.es);
                 EXPECT_EQ(r.impacts, 1.0);
 
-                // Finnie vs SIEM for a rigid sphere: 1/4 exactly for e = 1 (SPEC 3.2)
+                // Finnie vs SIEM for a rigid sphere: 1/4 exactly for e = 1 (physics 3.2)
                 // and whenever the sphere ends rolling; above 1/4 if it slides with e < 1.
                 const bool slides = erosion::rigidGrossSliding(v*std::sin(a), v*std::cos(a), mu, e);
                 if (e == 1.0 || !slides)
@@ -138,7 +138,7 @@ TEST(Siem, RigidImpactMatchesFrictionalWork)
 
 TEST(Siem, RigidGrazingLimitOfRatio)
 {
-    // For e < 1 at grazing angles E_Finnie / E_s -> 1 / (2 (1 + e)) (SPEC 3.2).
+    // For e < 1 at grazing angles E_Finnie / E_s -> 1 / (2 (1 + e)) (physics 3.2).
     for (const double e : {0.5, 0.9})
     {
         const RigidResult r = rigidImpact(20.0, 0.2, 0.3, e, 400);

@@ -1,4 +1,4 @@
-// Drag laws (SPEC 4.2) against hand-computed values of their formulas, their
+// Drag laws (physics 4.2) against hand-computed values of their formulas, their
 // Stokes limits, the Ergun equation, and Stokes' terminal velocity.
 #include "fluidForces/DragLaws.hpp"
 
