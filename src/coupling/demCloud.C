@@ -138,6 +138,7 @@ demCloud::demCloud
     alphaMin_(0.3),
     interpScheme_("cellPoint"),
     interpUpdate_(0.05),
+    smoothingLength_(0),
     dtDemRequested_(0),
     dtSafety_(1),
     logInterval_(1),
@@ -203,7 +204,8 @@ demCloud::demCloud
             c,
             {
                 "mode", "particleCollisions", "drag", "pressureGradientForce",
-                "alphaMin", "interpolation", "interpolationUpdate"
+                "alphaMin", "interpolation", "interpolationUpdate",
+                "smoothingLength"
             }
         );
         const word mode = cd::getChoice
@@ -236,6 +238,8 @@ demCloud::demCloud
         );
         interpUpdate_ =
             cd::getScalar(c, "interpolationUpdate", cd::nonNegative(), 0.05);
+        smoothingLength_ =
+            cd::getScalar(c, "smoothingLength", cd::nonNegative(), 0);
     }
     cellSize_ = cbrt(mesh_.V().field());
 
@@ -900,6 +904,42 @@ void demCloud::updateVoidFraction()
         solid[cell_[i]] += 4.0/3.0*pi*pow3(r[i]);
     }
     solid /= mesh_.V().field();
+
+    // Smoothed: particles that are not small against the cells spread their
+    // volume over a length L, solving phi_s - div(L^2 grad(phi_s)) = phi
+    // (conservative: zero-gradient walls keep the total solid volume)
+    if (smoothingLength_ > 0)
+    {
+        volScalarField phi
+        (
+            IOobject("demSolidFraction", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        );
+        phi.primitiveFieldRef() = solid;
+        phi.correctBoundaryConditions();
+        volScalarField phiS("demSolidFractionSmooth", phi);
+        fvScalarMatrix eq
+        (
+            fvm::Sp(dimensionedScalar("one", dimless, 1.0), phiS)
+          - fvm::laplacian
+            (
+                dimensionedScalar("L2", dimArea, sqr(smoothingLength_)), phiS,
+                "laplacian(demSmoothing,demSolidFraction)"
+            )
+         ==
+            phi
+        );
+        dictionary controls;
+        controls.add("solver", "PCG");
+        controls.add("preconditioner", "DIC");
+        controls.add("tolerance", 1e-10);
+        controls.add("relTol", 0.0);
+        eq.solve(controls);
+        solid = max(phiS.primitiveField(), scalar(0));
+    }
+
     label nFloored = 0;
     scalarField& a = alphac_.primitiveFieldRef();
     forAll(a, c)

@@ -73,6 +73,8 @@ private:
         word interpScheme_;
         //- Re-interpolate the gas velocity after this fraction of a cell size
         scalar interpUpdate_;
+        //- Length over which the void fraction is smoothed [m] (0: off)
+        scalar smoothingLength_;
         //- Cube root of the cell volumes [m]
         scalarField cellSize_;
         scalar dtDemRequested_;           //!< <= 0: automatic
