@@ -718,7 +718,24 @@ label demCloud::locate(const point& x, label hint) const
             }
         }
     }
-    return search_.findCell(x, hint);
+    // A search of the whole mesh (a walk from the hint can stop at a curved face)
+    return search_.findCell(x, -1);
+}
+
+
+scalar demCloud::safeDistance(const point& x, label celli) const
+{
+    // Distance from x to the nearest face plane of its cell: the particle
+    // stays in the cell while it moves less than that (cells are near convex;
+    // the factor covers slightly warped faces)
+    scalar d = GREAT;
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    for (const label facei : mesh_.cells()[celli])
+    {
+        d = min(d, mag((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]));
+    }
+    return 0.9*d;
 }
 
 
@@ -728,12 +745,23 @@ void demCloud::relocate()
     cell_.resize(n, -1);
     Uf_.resize(n, Zero);
     xInterp_.resize(n, notInterpolated);
+    xLocated_.resize(n, notInterpolated);
+    safe_.resize(n, 0);
     const auto& x = engine_.positions();
     std::vector<std::int32_t> gone;
     for (std::size_t i = 0; i < n; ++i)
     {
         const point xi = toFoam(x[i]);
+        if (cell_[i] >= 0 && magSqr(xi - xLocated_[i]) < sqr(safe_[i]))
+        {
+            continue;   // still well inside the cell it was found in
+        }
         const label c = locate(xi, cell_[i]);
+        if (c >= 0)
+        {
+            xLocated_[i] = xi;
+            safe_[i] = safeDistance(xi, c);
+        }
         if (c < 0)
         {
             gone.push_back(std::int32_t(i));
@@ -779,11 +807,15 @@ void demCloud::relocate()
             cell_[k] = cell_[i];
             Uf_[k] = Uf_[i];
             xInterp_[k] = xInterp_[i];
+            xLocated_[k] = xLocated_[i];
+            safe_[k] = safe_[i];
             ++k;
         }
         cell_.resize(k);
         Uf_.resize(k);
         xInterp_.resize(k);
+        xLocated_.resize(k);
+        safe_.resize(k);
     }
 }
 
@@ -833,6 +865,8 @@ void demCloud::inject(scalar t, scalar dt)
             cell_.push_back(np.cell);
             Uf_.push_back(Zero);
             xInterp_.push_back(notInterpolated);
+            xLocated_.push_back(np.x);
+            safe_.push_back(safeDistance(np.x, np.cell));
             massInjected_ += engine_.materials()[int(injectors_[ii].material())].density
                             *pi/6*pow3(np.d);
             ++nInjected_;

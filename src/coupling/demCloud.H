@@ -95,6 +95,10 @@ private:
         //- Gas velocity interpolated at the particle, and where it was
         std::vector<vector> Uf_;
         std::vector<point> xInterp_;
+        //- Where each particle was last located, and how far it may move
+        //  from there before it is located again
+        std::vector<point> xLocated_;
+        std::vector<scalar> safe_;
         meshSearch search_;
 
         PtrList<particleInjector> injectors_;
@@ -143,6 +147,9 @@ private:
 
         //- Locate particle i starting from cell hint; -1 when outside the mesh
         label locate(const point& x, label hint) const;
+
+        //- Distance from x within which a point stays in cell celli
+        scalar safeDistance(const point& x, label celli) const;
 
         //- Locate every particle; remove those outside the mesh (counted at
         //  the patch nearest to them)
