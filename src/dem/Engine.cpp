@@ -551,18 +551,19 @@ void Engine::run(long n)
         computeForces(dt_, true);
         time_ += dt_;
         ++stepCount_;
+        // The wall-contact records of the step are complete once the forces
+        // are: observers see them before the velocities move on
+        notifyObservers();
         // The closing half kick of this step and, within run(n), the opening
         // half kick and drift of the next one in a single pass (the external
         // forces are the same for both).
-        if (s + 1 < n && observers_.empty())
+        if (s + 1 < n)
         {
             integrate<Stage::KickKickDrift>();
         }
         else
         {
             integrate<Stage::Kick>();
-            notifyObservers();
-            if (s + 1 < n) integrate<Stage::KickDrift>();
         }
     }
 }
