@@ -278,6 +278,10 @@ demCloud::demCloud
             << e.what() << exit(FatalIOError);
     }
 
+    // Particles given by position are in place from the start time on, so
+    // that the void fraction of the start time includes them
+    inject(mesh_.time().value(), 0);
+
     relocate();
     if (coupling_ != couplingMode::oneWay)
     {
@@ -1059,8 +1063,6 @@ void demCloud::evolveSteps()
     scalarField KsumStep(nCells, Zero);
     vectorField KUStep(nCells, Zero);
 
-    // Positions injectors insert now, before the DEM step is chosen
-    inject(t0, 0);
     const scalar dtDem = demTimeStep();
     nSubSteps_ = max(label(1), label(std::ceil(dtCfd/dtDem*(1 - 1e-12))));
     const scalar h = dtCfd/nSubSteps_;

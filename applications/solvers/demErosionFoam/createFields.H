@@ -72,9 +72,6 @@ volScalarField alphac
     zeroGradientFvPatchScalarField::typeName
 );
 alphac.correctBoundaryConditions();
-// Keep the old time level from the start: the particles change alphac at the
-// beginning of every step, before d(alphac)/dt is first asked for
-alphac.oldTime();
 
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 
@@ -127,3 +124,8 @@ else
 {
     Info<< "No constant/demProperties: carrier gas only\n" << endl;
 }
+
+// Keep the old time level of the void fraction from the start, with the
+// particles of the start time in it: the particles change alphac at the
+// beginning of every step, before d(alphac)/dt is first asked for
+alphac.oldTime();
