@@ -1036,9 +1036,19 @@ void demCloud::evolve()
     }
     catch (const std::exception& e)
     {
+        // The engine names its own settings: say which keywords set them here
+        string msg(e.what());
+        msg.replaceAll
+        (
+            "EngineSettings::maxOverlapRatio", "timeStep/maxOverlap"
+        );
+        msg.replaceAll
+        (
+            "TimeStepRules::warnOnly", "timeStep/onViolation warn"
+        );
         FatalErrorInFunction
             << "DEM particle cloud, time " << mesh_.time().timeName() << ":" << nl
-            << "    " << e.what() << nl
+            << "    " << msg.c_str() << nl
             << "    (settings: constant/demProperties; the times written"
             << " before are intact)" << exit(FatalError);
     }
