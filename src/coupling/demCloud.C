@@ -11,6 +11,8 @@
 #include "IFstream.H"
 #include "FlatOutput.H"
 #include "passiveParticleCloud.H"
+#include "interpolationCellPoint.H"
+#include "tetIndices.H"
 #include "IOField.H"
 
 #include <chrono>
@@ -751,6 +753,8 @@ void demCloud::relocate()
     xInterp_.resize(n, notInterpolated);
     xLocated_.resize(n, notInterpolated);
     safe_.resize(n, 0);
+    tetFace_.resize(n, -1);
+    tetPt_.resize(n, -1);
     const auto& x = engine_.positions();
     std::vector<std::int32_t> gone;
     for (std::size_t i = 0; i < n; ++i)
@@ -793,6 +797,7 @@ void demCloud::relocate()
         if (c != cell_[i] && i < xInterp_.size())
         {
             xInterp_[i] = notInterpolated;   // new cell: interpolate afresh
+            tetFace_[i] = -1;
         }
         cell_[i] = c;
     }
@@ -813,6 +818,8 @@ void demCloud::relocate()
             xInterp_[k] = xInterp_[i];
             xLocated_[k] = xLocated_[i];
             safe_[k] = safe_[i];
+            tetFace_[k] = tetFace_[i];
+            tetPt_[k] = tetPt_[i];
             ++k;
         }
         cell_.resize(k);
@@ -820,6 +827,8 @@ void demCloud::relocate()
         xInterp_.resize(k);
         xLocated_.resize(k);
         safe_.resize(k);
+        tetFace_.resize(k);
+        tetPt_.resize(k);
     }
 }
 
@@ -871,6 +880,8 @@ void demCloud::inject(scalar t, scalar dt)
             xInterp_.push_back(notInterpolated);
             xLocated_.push_back(np.x);
             safe_.push_back(safeDistance(np.x, np.cell));
+            tetFace_.push_back(-1);
+            tetPt_.push_back(-1);
             massInjected_ += engine_.materials()[int(injectors_[ii].material())].density
                             *pi/6*pow3(np.d);
             ++nInjected_;
@@ -894,6 +905,8 @@ void demCloud::fluidForces
     const auto& r = engine_.radii();
     std::vector<dem::Vec3>& F = engine_.externalForces();
     const bool coupled = coupling_ != couplingMode::oneWay;
+    const interpolationCellPoint<vector>* cellPoint =
+        dynamic_cast<const interpolationCellPoint<vector>*>(&UInterp);
 
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -904,7 +917,8 @@ void demCloud::fluidForces
         // gas field is frozen over the CFD step)
         if (magSqr(xi - xInterp_[i]) > sqr(interpUpdate_*cellSize_[c]))
         {
-            Uf_[i] = UInterp.interpolate(xi, c);
+            Uf_[i] = cellPoint ? interpolateCellPoint(*cellPoint, xi, c, i)
+                               : UInterp.interpolate(xi, c);
             xInterp_[i] = xi;
         }
         const vector& Uf = Uf_[i];
@@ -930,6 +944,40 @@ void demCloud::fluidForces
             KUStep[c] += K*(U_[c] - Uf + vi);
         }
     }
+}
+
+
+vector demCloud::interpolateCellPoint
+(
+    const interpolationCellPoint<vector>& UInterp,
+    const point& x,
+    label celli,
+    std::size_t i
+)
+{
+    // The tetrahedron of the cell's decomposition that held the particle last
+    // time usually still holds it: its barycentric coordinates are cheap; the
+    // search over the cell's tetrahedra runs only when it does not
+    if (tetFace_[i] >= 0)
+    {
+        const tetIndices tet(celli, tetFace_[i], tetPt_[i]);
+        const barycentric b = tet.tet(mesh_).pointToBarycentric(x);
+        if (b[0] >= 0 && b[1] >= 0 && b[2] >= 0 && b[3] >= 0)
+        {
+            return UInterp.interpolate(b, tet);
+        }
+    }
+    label tetFacei = -1;
+    label tetPti = -1;
+    mesh_.findTetFacePt(celli, x, tetFacei, tetPti);
+    tetFace_[i] = tetFacei;
+    tetPt_[i] = tetPti;
+    if (tetFacei < 0)
+    {
+        return UInterp.interpolate(x, celli);   // outside every tet: nearest
+    }
+    const tetIndices tet(celli, tetFacei, tetPti);
+    return UInterp.interpolate(tet.tet(mesh_).pointToBarycentric(x), tet);
 }
 
 

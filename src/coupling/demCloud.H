@@ -30,6 +30,7 @@ Description
 #include "fvCFD.H"
 #include "meshSearch.H"
 #include "interpolation.H"
+#include "interpolationCellPoint.H"
 #include "OFstream.H"
 
 #include "dem/Engine.hpp"
@@ -99,6 +100,10 @@ private:
         //  from there before it is located again
         std::vector<point> xLocated_;
         std::vector<scalar> safe_;
+        //- Tetrahedron of the cell decomposition last found to hold each
+        //  particle (cellPoint interpolation; -1: none yet)
+        std::vector<label> tetFace_;
+        std::vector<label> tetPt_;
         meshSearch search_;
 
         PtrList<particleInjector> injectors_;
@@ -167,6 +172,16 @@ private:
             scalarField& KsumStep,
             vectorField& KUStep,
             vector& dragSum
+        );
+
+        //- cellPoint interpolation of U at particle i in celli, starting
+        //  from the tetrahedron that held it last
+        vector interpolateCellPoint
+        (
+            const interpolationCellPoint<vector>& UInterp,
+            const point& x,
+            label celli,
+            std::size_t i
         );
 
         //- Void fraction from the particle volumes in each cell
