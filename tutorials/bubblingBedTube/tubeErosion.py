@@ -1,0 +1,32 @@
+"""Erosion around the tube, in 45 degree sectors from its bottom: run with pvpython
+in the case after Allrun,
+    pvpython tubeErosion.py [bubblingBedTube.foam]
+Prints SIEM and Finnie volumes, their ratio and the impacts per sector at the last time."""
+import sys, math
+from paraview.simple import *
+from paraview import servermanager
+from vtk.numpy_interface import dataset_adapter as dsa
+import numpy as np
+r = OpenFOAMReader(FileName=sys.argv[1] if len(sys.argv) > 1 else 'bubblingBedTube.foam')
+r.MeshRegions = ['patch/tube']
+r.CellArrays = ['erosionVolumeSIEM', 'erosionVolumeFinnie', 'wallImpacts', 'shearImpactEnergy']
+r.UpdatePipelineInformation()
+t = r.TimestepValues[-1]
+r.UpdatePipeline(t)
+cc = CellCenters(Input=r); cc.UpdatePipeline(t)
+d = servermanager.Fetch(cc)
+it = d.NewIterator(); it.InitTraversal()
+xc, zc = 0.06, 0.07
+S = np.zeros(8); F = np.zeros(8); N = np.zeros(8)
+while not it.IsDoneWithTraversal():
+    b = dsa.WrapDataObject(it.GetCurrentDataObject())
+    P = np.array(b.Points)
+    for i in range(len(P)):
+        ang = math.degrees(math.atan2(P[i][0]-xc, -(P[i][2]-zc))) % 360   # 0 = bottom, 90 = +x side, 180 = top
+        k = int(ang // 45) % 8
+        S[k] += b.PointData['erosionVolumeSIEM'][i]; F[k] += b.PointData['erosionVolumeFinnie'][i]; N[k] += b.PointData['wallImpacts'][i]
+    it.GoToNextItem()
+print("t =", t)
+for k in range(8):
+    print("  %3d-%3d deg from the bottom: SIEM %.3e  Finnie %.3e  ratio %.2f  impacts %d" % (45*k, 45*k+45, S[k], F[k], S[k]/F[k] if F[k] > 0 else float('nan'), N[k]))
+print("tube total SIEM %.3e Finnie %.3e ratio %.2f" % (S.sum(), F.sum(), S.sum()/F.sum()))
