@@ -42,7 +42,8 @@ vector toFoam(const dem::Vec3& v)
     return vector(v.x(), v.y(), v.z());
 }
 
-//- Engine settings from the timeStep sub-dictionary of demProperties
+//- Engine settings from the timeStep and coupling sub-dictionaries of
+//  demProperties
 dem::EngineSettings engineSettings(const dictionary& dict)
 {
     dem::EngineSettings s;
@@ -192,6 +193,7 @@ demCloud::demCloud
             "injection", "coupling", "erosion", "timeStep", "logInterval"
         }
     );
+    collisions_ = engine_.settings().particleCollisions;
     logInterval_ =
         dict_.found("logInterval")
       ? cd::getLabel(dict_, "logInterval", 1, labelMax)
@@ -218,10 +220,6 @@ demCloud::demCloud
             mode == "oneWay" ? couplingMode::oneWay
           : mode == "twoWay" ? couplingMode::twoWay
           : couplingMode::fourWay;
-        collisions_ = c.getOrDefault<bool>
-        (
-            "particleCollisions", coupling_ == couplingMode::fourWay
-        );
         drag_ = fluid::dragModelFromName
         (
             cd::getChoice

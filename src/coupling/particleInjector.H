@@ -234,7 +234,7 @@ public:
         std::vector<newParticle>& out
     );
 
-    //- Inserted at the first step, before the time step is chosen
+    //- Inserted when the cloud is built, before any time step is chosen
     virtual scalar minDiameterToCome() const { return 0; }
 
     virtual void writeState(std::ostream& os) const;

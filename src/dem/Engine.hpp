@@ -167,6 +167,7 @@ public:
     //- The same, as if particles of radius minRadius[m] of material m were
     //  present too (particles about to be inserted); entries <= 0 are ignored
     TimeStepLimit stableTimeStep(const std::vector<double>& minRadius) const;
+    const EngineSettings& settings() const { return settings_; }
     const TimeStepRules& timeStepRules() const { return settings_.timeStep; }
     void setTimeStepRules(const TimeStepRules& r);
     //- Where warnings go (default: std::cerr).
