@@ -1314,7 +1314,8 @@ void Engine::rebuild()
     if (x_.capacity() > np + np/4 + 64)
         forEachParticleArray([](auto& arr) { arr.shrink_to_fit(); });
     // (ghosts keep their order: their owners send their motion in it)
-    if (settings_.sortParticles && np > 0 && nOwned_ == np) sortParticles(lo, h, n);
+    const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np;
+    if (sorted) sortParticles(lo, h, n);
 
     // Cell ranges of the (now sorted) particles; unsorted: a cell-ordered index.
     const std::size_t nCells = static_cast<std::size_t>(n[0])*n[1]*n[2];
@@ -1385,7 +1386,7 @@ void Engine::rebuild()
                 " of the particles is too large for the cell lists");
         nbCount_[i] = static_cast<std::uint16_t>(count);
     }
-    if (!settings_.sortParticles)
+    if (!sorted)
     {
         // The list was filled in cell order; store it in particle order.
         std::vector<std::size_t> offsetInCellOrder(np);

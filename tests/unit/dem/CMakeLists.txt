@@ -13,6 +13,7 @@ set(DEM_TESTS
   EngineStateTest
   EngineOptionsTest
   GhostTest
+  SortedGhostsTest
 )
 foreach(t ${DEM_TESTS})
   add_executable(dem${t} ${t}.cpp)
