@@ -1,4 +1,4 @@
-#include "dem/Engine.hpp"
+#include "dem/EngineInternal.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -15,14 +15,7 @@ namespace dem {
 namespace {
 
 using detail::fail;
-
-std::string str(const Vec3& v)
-{
-    std::ostringstream os;
-    os.precision(6);
-    os << '(' << v.x() << ", " << v.y() << ", " << v.z() << ')';
-    return os.str();
-}
+using detail::str;
 
 bool contains3(const std::array<std::int32_t, 3>& a, std::int32_t v)
 {
@@ -124,24 +117,7 @@ void Engine::setTimeStepRules(const TimeStepRules& r)
 
 void Engine::resizeParticles(std::size_t n)
 {
-    x_.resize(n);
-    v_.resize(n);
-    w_.resize(n);
-    f_.resize(n, Vec3::Zero());
-    t_.resize(n, Vec3::Zero());
-    fExt_.resize(n, Vec3::Zero());
-    tExt_.resize(n, Vec3::Zero());
-    r_.resize(n);
-    invMass_.resize(n);
-    id_.resize(n);
-    mat_.resize(n);
-}
-
-template<class F>
-void Engine::forEachParticleArray(F&& f)
-{
-    f(x_); f(v_); f(w_); f(f_); f(t_); f(fExt_); f(tExt_);
-    f(r_); f(invMass_); f(id_); f(mat_);
+    forEachParticleArray(*this, [n](auto&& a) { a.resize(n); });
 }
 
 std::size_t Engine::appendOwned()
@@ -153,20 +129,14 @@ std::size_t Engine::appendOwned()
     const std::size_t i = nOwned_;
     if (i < n)
     {
-        forEachParticleArray([i](auto& arr)
-        {
-            std::rotate(arr.begin() + i, arr.end() - 1, arr.end());
-        });
+        forEachParticleArray(*this, [i](auto&& a) { a.rotateLastTo(i); });
         for (PendingHistory& p : pending_)
         {
             if (p.i >= static_cast<std::int32_t>(i)) ++p.i;
             if (p.j >= static_cast<std::int32_t>(i)) ++p.j;
         }
     }
-    f_[i].setZero();
-    t_[i].setZero();
-    fExt_[i].setZero();
-    tExt_[i].setZero();
+    forEachParticleArray(*this, [i](auto&& a) { a.resetEntry(i); });
     ++nOwned_;
     return i;
 }
@@ -227,7 +197,7 @@ std::vector<std::int64_t> Engine::insertParticles
     std::vector<std::int64_t> ids;
     ids.reserve(x.size());
     const std::size_t n = x_.size() + x.size();
-    forEachParticleArray([n](auto& arr) { arr.reserve(n); });
+    forEachParticleArray(*this, [n](auto&& a) { a.reserve(n); });
     for (std::size_t k = 0; k < x.size(); ++k)
     {
         ids.push_back(insertParticle(x[k], radius[k], material, v));
@@ -341,15 +311,7 @@ void Engine::removeParticles(std::vector<std::int32_t> indices)
     {
         if (oldToNew[i] >= 0) oldToNew[i] = k++;
     }
-    forEachParticleArray([&](auto& arr)
-    {
-        std::size_t m = 0;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (oldToNew[i] >= 0) arr[m++] = arr[i];
-        }
-        arr.resize(m);
-    });
+    forEachParticleArray(*this, [&](auto&& a) { a.compact(oldToNew); });
 
     std::size_t m = 0;
     for (const PendingHistory& p : pending_)
@@ -382,6 +344,7 @@ void Engine::removeParticles(std::vector<std::int32_t> indices)
     contactXi_.resize(m);
     nOwned_ -= indices.size();
     dtChecked_ = false;
+    if (reorderHook_) reorderHook_(oldToNew);
 }
 
 // =================================================================== ghosts
@@ -403,9 +366,10 @@ void Engine::setGhosts(const std::vector<ParticleState>& ghosts)
         pending_[m++] = p;
     }
     pending_.resize(m);
-    forEachParticleArray([this](auto& arr) { arr.resize(nOwned_); });
+    // Ghost slots start from the initial values.
+    resizeParticles(nOwned_);
     const std::size_t n = nOwned_ + ghosts.size();
-    forEachParticleArray([n](auto& arr) { arr.reserve(n); });
+    forEachParticleArray(*this, [n](auto&& a) { a.reserve(n); });
     resizeParticles(n);
     for (std::size_t k = 0; k < ghosts.size(); ++k)
     {
@@ -418,10 +382,6 @@ void Engine::setGhosts(const std::vector<ParticleState>& ghosts)
         x_[i] = g.x;
         v_[i] = g.v;
         w_[i] = g.w;
-        f_[i].setZero();
-        t_[i].setZero();
-        fExt_[i].setZero();
-        tExt_[i].setZero();
         r_[i] = g.radius;
         const double rho = materials_[g.material].density;
         invMass_[i] = 1.0/(rho*4.0/3.0*contact::pi*g.radius*g.radius*g.radius);
@@ -1239,12 +1199,7 @@ void Engine::sortParticles(const Vec3& lo, double h, const std::array<int, 3>& n
     for (std::size_t k = 0; k < np && identity; ++k) identity = perm[k] == static_cast<std::int32_t>(k);
     if (identity) return;
 
-    forEachParticleArray([&](auto& arr)
-    {
-        std::remove_reference_t<decltype(arr)> tmp(arr.size());
-        for (std::size_t k = 0; k < np; ++k) tmp[k] = arr[perm[k]];
-        arr.swap(tmp);
-    });
+    forEachParticleArray(*this, [&](auto&& a) { a.permute(perm); });
     for (PendingHistory& p : pending_)
     {
         p.i = inv[p.i];
@@ -1267,6 +1222,7 @@ void Engine::sortParticles(const Vec3& lo, double h, const std::array<int, 3>& n
     }
     contacts_.swap(cs);
     contactXi_.swap(xs);
+    if (reorderHook_) reorderHook_(inv);
 }
 
 void Engine::rebuild()
@@ -1312,7 +1268,7 @@ void Engine::rebuild()
     }
 
     if (x_.capacity() > np + np/4 + 64)
-        forEachParticleArray([](auto& arr) { arr.shrink_to_fit(); });
+        forEachParticleArray(*this, [](auto&& a) { a.shrinkToFit(); });
     // (ghosts keep their order: their owners send their motion in it)
     const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np;
     if (sorted) sortParticles(lo, h, n);
@@ -1561,9 +1517,10 @@ double Engine::kineticEnergy() const
 
 std::size_t Engine::memoryBytes() const
 {
+    std::size_t perParticle = 0;
+    forEachParticleArray(*this, [&](auto&& a) { perParticle += a.bytes(); });
     auto bytes = [](const auto& v) { return v.capacity()*sizeof(v[0]); };
-    return bytes(x_) + bytes(v_) + bytes(w_) + bytes(f_) + bytes(t_) + bytes(fExt_) + bytes(tExt_)
-         + bytes(r_) + bytes(invMass_) + bytes(id_) + bytes(mat_) + bytes(xBuild_) + bytes(nbCount_)
+    return perParticle + bytes(xBuild_) + bytes(nbCount_)
          + bytes(nb_) + bytes(wallList_) + bytes(pending_) + bytes(pendingById_)
          + bytes(contacts_) + bytes(prevContacts_) + bytes(contactXi_) + bytes(prevContactXi_)
          + bytes(ended_) + bytes(pendingEnded_) + bytes(candScratch_)

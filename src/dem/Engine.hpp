@@ -23,6 +23,7 @@
 #include "dem/ContactLaws.hpp"
 #include "dem/Error.hpp"
 #include "dem/Materials.hpp"
+#include "dem/ParticleArrays.hpp"
 #include "dem/TimeStep.hpp"
 #include "dem/WallContact.hpp"
 #include "dem/WallMesh.hpp"
@@ -31,6 +32,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -150,6 +152,25 @@ public:
     //  next step.
     void removeParticles(std::vector<std::int32_t> indices);
 
+    // ------------------------------------------ caller's per-particle data --
+
+    //- Register a per-particle array of the caller: size() entries (owned and
+    //  ghosts), entry i belongs to the particle at index i through every
+    //  insertion, removal, sort, setGhosts and adoptParticle; every new slot
+    //  gets `initial`, and load() sets all entries to it (the arrays are not
+    //  part of the saved state). The reference stays valid for the engine's
+    //  life (also when the engine is moved). Throws if the name is taken.
+    template<class T>
+    ParticleArray<T>& addParticleArray(const std::string& name, const T& initial = T());
+    //- Called after sortParticles (when it moved particles) and after
+    //  removeParticles with the map old index -> new index of the particles
+    //  (-1: removed), so that a caller can remap lists of indices it keeps
+    //  (entries are remapped, the order of a list is the caller's).
+    void setReorderHook(std::function<void(const std::vector<std::int32_t>& oldToNew)> hook)
+    {
+        reorderHook_ = std::move(hook);
+    }
+
     // ------------------------------------------- decomposed runs: ghosts --
     //
     // In a decomposed run each domain's engine owns the particles of its
@@ -161,8 +182,11 @@ public:
     // their own forces are discarded: their owner moves them, and
     // updateGhosts() sets their motion before every force computation (the
     // beforeForces hook). Pairs of two ghosts are not computed. A caller that
-    // keeps lists of owned indices (what it sends as ghosts) runs the engine
-    // with EngineSettings::sortParticles = false.
+    // keeps lists of owned indices (what it sends as ghosts) remaps them in a
+    // reorder hook (setReorderHook) or runs the engine with
+    // EngineSettings::sortParticles = false. The engine does not sort while
+    // it holds ghosts (they keep their order: their owners send their motion
+    // in it).
 
     std::size_t ownedCount() const { return nOwned_; }
     std::size_t ghostCount() const { return x_.size() - nOwned_; }
@@ -315,7 +339,8 @@ private:
     [[noreturn]] void overlapTrouble(std::int32_t i, std::int32_t j, double delta, bool wall) const;
     [[noreturn]] void numericalTrouble(std::size_t i) const;
     void resizeParticles(std::size_t n);
-    template<class F> void forEachParticleArray(F&& f);
+    //- f(a) for every per-particle array (own and registered; EngineInternal.hpp).
+    template<class Self, class F> static void forEachParticleArray(Self& self, F&& f);
 
     EngineSettings settings_;
     MaterialTable materials_;
@@ -330,6 +355,8 @@ private:
     std::vector<std::uint16_t> mat_;
     std::vector<std::array<float, 3>> xBuild_;  //!< position at the last build, minus origin
     std::vector<std::uint16_t> nbCount_;        //!< neighbours of each particle
+    std::vector<std::unique_ptr<ParticleArrayBase>> arrays_;   //!< the callers' (addParticleArray)
+    std::function<void(const std::vector<std::int32_t>&)> reorderHook_;
 
     // Neighbour lists.
     std::vector<Neighbour> nb_;
@@ -367,5 +394,20 @@ private:
     std::size_t nOwned_ = 0;
     std::function<void()> beforeForces_;
 };
+
+template<class T>
+ParticleArray<T>& Engine::addParticleArray(const std::string& name, const T& initial)
+{
+    for (const auto& a : arrays_)
+    {
+        if (a->name() == name)
+            detail::fail("addParticleArray: a particle array named '", name,
+                "' is registered already (each name once)");
+    }
+    auto a = std::make_unique<ParticleArray<T>>(name, initial, x_.size());
+    ParticleArray<T>& added = *a;
+    arrays_.push_back(std::move(a));
+    return added;
+}
 
 } // namespace dem

@@ -248,11 +248,19 @@ void Engine::load(std::istream& is)
     getVec(is, e.ended_);
     getVec(is, e.pendingEnded_);
 
-    // Keep what is not part of the state.
+    // Keep what is not part of the state; the registered arrays start again
+    // from their initial values.
     e.nOwned_ = e.x_.size();
     e.warn_ = warn_;
     e.observers_ = observers_;
     e.beforeForces_ = beforeForces_;
+    e.reorderHook_ = reorderHook_;
+    e.arrays_ = std::move(arrays_);
+    for (const auto& a : e.arrays_)
+    {
+        a->resize(0);
+        a->resize(e.x_.size());
+    }
     *this = std::move(e);
 }
 

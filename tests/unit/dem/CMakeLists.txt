@@ -14,6 +14,7 @@ set(DEM_TESTS
   EngineOptionsTest
   GhostTest
   SortedGhostsTest
+  ParticleArraysTest
 )
 foreach(t ${DEM_TESTS})
   add_executable(dem${t} ${t}.cpp)
