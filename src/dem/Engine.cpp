@@ -172,7 +172,7 @@ std::int64_t Engine::insertParticle
     v_[i] = v;
     w_[i] = w;
     r_[i] = radius;
-    invMass_[i] = 1.0/(rho*4.0/3.0*contact::pi*radius*radius*radius);
+    invMass_[i] = 1.0/Sphere::mass(rho, radius);
     if (id >= 0)
     {
         id_[i] = id;
@@ -384,7 +384,7 @@ void Engine::setGhosts(const std::vector<ParticleState>& ghosts)
         w_[i] = g.w;
         r_[i] = g.radius;
         const double rho = materials_[g.material].density;
-        invMass_[i] = 1.0/(rho*4.0/3.0*contact::pi*g.radius*g.radius*g.radius);
+        invMass_[i] = 1.0/Sphere::mass(rho, g.radius);
         id_[i] = g.id;
         mat_[i] = static_cast<std::uint16_t>(g.material);
     }
@@ -521,7 +521,7 @@ TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
         if (minRadius[m] > 0) rMin[m] = std::min(rMin[m], minRadius[m]);
     }
     const double vImp = rules.impactSpeed > 0 ? rules.impactSpeed : 2*vMax;
-    auto massOf = [&](int m) { return materials_[m].density*4.0/3.0*contact::pi*std::pow(rMin[m], 3); };
+    auto massOf = [&](int m) { return Sphere::mass(materials_[m].density, rMin[m]); };
     auto consider = [&](double dt, const std::string& why)
     {
         if (dt < lim.dt) { lim.dt = dt; lim.reason = why; }
@@ -724,7 +724,7 @@ void Engine::integrate()
     double bad = 0;   // 0*x is NaN exactly when x is NaN or infinite
     for (std::size_t i = 0; i < n; ++i)
     {
-        const double invI = 2.5*im[i]/(r[i]*r[i]);
+        const double invI = Sphere::invInertia(im[i], r[i]);
         const Vec3 dv = h*((f[i] + fe[i])*im[i] + g);
         const Vec3 dw = (h*invI)*(t[i] + te[i]);
         if (closing)
@@ -879,7 +879,7 @@ void Engine::pairForces(double dtHistory)
             t[j] += aj*tc;
             if (c.rolling == RollingLaw::ConstantTorque)
             {
-                const double invIi = 2.5*imi/(ri*ri), invIj = 2.5*im[j]/(rj*rj);
+                const double invIi = Sphere::invInertia(imi, ri), invIj = Sphere::invInertia(im[j], rj);
                 const Vec3 M = contact::rollingTorque
                     (c.muR, rStar, cf.fn, wi - w[j], dt, invIi + invIj);
                 ti += M;
@@ -1092,7 +1092,8 @@ void Engine::wallForces(double dtHistory, bool commitWalls)
             t_[p] += a*cf.ft.cross(n);
             if (c.rolling == RollingLaw::ConstantTorque)
             {
-                t_[p] += contact::rollingTorque(c.muR, rp, cf.fn, wp, dt_, 2.5*invMass_[p]/(rp*rp));
+                t_[p] += contact::rollingTorque(c.muR, rp, cf.fn, wp, dt_,
+                    Sphere::invInertia(invMass_[p], rp));
             }
 
             wc.particle = p;

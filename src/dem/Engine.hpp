@@ -24,6 +24,7 @@
 #include "dem/Error.hpp"
 #include "dem/Materials.hpp"
 #include "dem/ParticleArrays.hpp"
+#include "dem/Sphere.hpp"
 #include "dem/TimeStep.hpp"
 #include "dem/WallContact.hpp"
 #include "dem/WallMesh.hpp"

@@ -15,6 +15,7 @@ set(DEM_TESTS
   GhostTest
   SortedGhostsTest
   ParticleArraysTest
+  SphereTest
 )
 foreach(t ${DEM_TESTS})
   add_executable(dem${t} ${t}.cpp)
