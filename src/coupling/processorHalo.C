@@ -9,6 +9,8 @@
 #include "UIPstream.H"
 #include "UOPstream.H"
 
+#include "dem/Grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -19,21 +21,13 @@ class Foam::processorHalo::boxIndex
 {
     scalar h_;
     point o_;
-    std::unordered_map<long long, std::vector<label>> cells_;
+    dem::CellMap<std::vector<label>> cells_;
     std::vector<point> lo_, hi_;
 
-    static long long pack(long long i, long long j, long long k)
+    void range(const point& lo, const point& hi, dem::CellKey& a, dem::CellKey& b) const
     {
-        return ((i + (1 << 20)) << 42) | ((j + (1 << 20)) << 21) | (k + (1 << 20));
-    }
-
-    void range(const point& lo, const point& hi, long long a[3], long long b[3]) const
-    {
-        for (int d = 0; d < 3; ++d)
-        {
-            a[d] = static_cast<long long>(std::floor((lo[d] - o_[d])/h_));
-            b[d] = static_cast<long long>(std::floor((hi[d] - o_[d])/h_));
-        }
+        a = dem::cellKey(lo, o_, h_);
+        b = dem::cellKey(hi, o_, h_);
     }
 
 public:
@@ -57,13 +51,13 @@ public:
         o_ = gLo;
         for (std::size_t k = 0; k < lo.size(); ++k)
         {
-            long long a[3], b[3];
+            dem::CellKey a, b;
             range(lo[k], hi[k], a, b);
-            for (long long i = a[0]; i <= b[0]; ++i)
-            for (long long j = a[1]; j <= b[1]; ++j)
-            for (long long l = a[2]; l <= b[2]; ++l)
+            for (std::int64_t i = a[0]; i <= b[0]; ++i)
+            for (std::int64_t j = a[1]; j <= b[1]; ++j)
+            for (std::int64_t l = a[2]; l <= b[2]; ++l)
             {
-                cells_[pack(i, j, l)].push_back(label(k));
+                cells_[{{i, j, l}}].push_back(label(k));
             }
         }
     }
@@ -73,13 +67,13 @@ public:
     {
         out.clear();
         if (lo_.empty()) return;
-        long long a[3], b[3];
+        dem::CellKey a, b;
         range(lo, hi, a, b);
-        for (long long i = a[0]; i <= b[0]; ++i)
-        for (long long j = a[1]; j <= b[1]; ++j)
-        for (long long l = a[2]; l <= b[2]; ++l)
+        for (std::int64_t i = a[0]; i <= b[0]; ++i)
+        for (std::int64_t j = a[1]; j <= b[1]; ++j)
+        for (std::int64_t l = a[2]; l <= b[2]; ++l)
         {
-            const auto it = cells_.find(pack(i, j, l));
+            const auto it = cells_.find({{i, j, l}});
             if (it == cells_.end()) continue;
             for (const label k : it->second)
             {

@@ -1,4 +1,5 @@
 #include "dem/EngineInternal.hpp"
+#include "dem/Grid.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -224,26 +225,13 @@ std::vector<std::int64_t> Engine::insertRandom(const RandomInsertion& s)
     double rAll = s.radiusMax;
     for (const double r : r_) rAll = std::max(rAll, r);
     const double h = 2*rAll;
-    auto key = [&](const Vec3& p)
-    {
-        const Vec3 q = (p - s.boxMin)/h;
-        return std::array<std::int64_t, 3>{
-            static_cast<std::int64_t>(std::floor(q.x())),
-            static_cast<std::int64_t>(std::floor(q.y())),
-            static_cast<std::int64_t>(std::floor(q.z()))};
-    };
-    auto pack = [](std::int64_t a, std::int64_t b, std::int64_t c)
-    {
-        return ((a + (1 << 20)) << 42) ^ ((b + (1 << 20)) << 21) ^ (c + (1 << 20));
-    };
-    std::unordered_map<std::int64_t, std::vector<std::pair<Vec3, double>>> grid;
+    CellMap<std::vector<std::pair<Vec3, double>>> grid;
     const Vec3 lo = s.boxMin - Vec3::Constant(2*rAll), hi = s.boxMax + Vec3::Constant(2*rAll);
     for (std::size_t i = 0; i < x_.size(); ++i)
     {
         if ((x_[i].array() >= lo.array()).all() && (x_[i].array() <= hi.array()).all())
         {
-            const auto k = key(x_[i]);
-            grid[pack(k[0], k[1], k[2])].push_back({x_[i], r_[i]});
+            grid[cellKey(x_[i], s.boxMin, h)].push_back({x_[i], r_[i]});
         }
     }
 
@@ -262,13 +250,13 @@ std::vector<std::int64_t> Engine::insertRandom(const RandomInsertion& s)
             {
                 p[d] = s.boxMin[d] + r + (s.boxMax[d] - s.boxMin[d] - 2*r)*u01(rng);
             }
-            const auto k = key(p);
+            const CellKey k = cellKey(p, s.boxMin, h);
             bool free = true;
             for (std::int64_t dx = -1; dx <= 1 && free; ++dx)
             for (std::int64_t dy = -1; dy <= 1 && free; ++dy)
             for (std::int64_t dz = -1; dz <= 1 && free; ++dz)
             {
-                const auto it = grid.find(pack(k[0] + dx, k[1] + dy, k[2] + dz));
+                const auto it = grid.find({{k[0] + dx, k[1] + dy, k[2] + dz}});
                 if (it == grid.end()) continue;
                 for (const auto& q : it->second)
                 {
@@ -278,7 +266,7 @@ std::vector<std::int64_t> Engine::insertRandom(const RandomInsertion& s)
             }
             if (free)
             {
-                grid[pack(k[0], k[1], k[2])].push_back({p, r});
+                grid[k].push_back({p, r});
                 pos.push_back(p);
                 rad.push_back(r);
                 placed = true;
@@ -1173,19 +1161,15 @@ void Engine::extractHistories()
     listValid_ = false;
 }
 
-void Engine::sortParticles(const Vec3& lo, double h, const std::array<int, 3>& n)
+void Engine::sortParticles(const CellGrid& grid)
 {
     const std::size_t np = x_.size();
     std::vector<std::int32_t> cell(np);
-    const std::size_t nCells = static_cast<std::size_t>(n[0])*n[1]*n[2];
+    const std::size_t nCells = grid.cellCount();
     std::vector<std::int32_t> start(nCells + 1, 0);
     for (std::size_t i = 0; i < np; ++i)
     {
-        const Vec3 q = (x_[i] - lo)/h;
-        const int ix = std::min(static_cast<int>(q.x()), n[0] - 1);
-        const int iy = std::min(static_cast<int>(q.y()), n[1] - 1);
-        const int iz = std::min(static_cast<int>(q.z()), n[2] - 1);
-        cell[i] = (ix*n[1] + iy)*n[2] + iz;
+        cell[i] = grid.indexOf(x_[i]);
         ++start[cell[i] + 1];
     }
     for (std::size_t c = 0; c < nCells; ++c) start[c + 1] += start[c];
@@ -1252,38 +1236,22 @@ void Engine::rebuild()
         }
     }
     if (skin_ <= 0) skin_ = settings_.skin > 0 ? settings_.skin : (np > 0 ? 0.5*rMin : 0.0);
-    double h = std::max(2*rMax + skin_, 1e-300);
-    std::array<int, 3> n{1, 1, 1};
-    const double maxCells = std::max(8.0*static_cast<double>(np), 4096.0);
-    for (;;)
-    {
-        double total = 1;
-        for (int d = 0; d < 3; ++d)
-        {
-            const double cells = std::floor((hi[d] - lo[d])/h) + 1;
-            total *= cells;
-            n[d] = static_cast<int>(std::min(cells, 1e9));
-        }
-        if (total <= maxCells) break;
-        h *= 1.25;
-    }
+    const CellGrid grid = CellGrid::covering(lo, hi, std::max(2*rMax + skin_, 1e-300),
+        std::max(8.0*static_cast<double>(np), 4096.0));
+    const std::array<int, 3>& n = grid.n;
 
     if (x_.capacity() > np + np/4 + 64)
         forEachParticleArray(*this, [](auto&& a) { a.shrinkToFit(); });
     // (ghosts keep their order: their owners send their motion in it)
     const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np;
-    if (sorted) sortParticles(lo, h, n);
+    if (sorted) sortParticles(grid);
 
     // Cell ranges of the (now sorted) particles; unsorted: a cell-ordered index.
-    const std::size_t nCells = static_cast<std::size_t>(n[0])*n[1]*n[2];
+    const std::size_t nCells = grid.cellCount();
     std::vector<std::int32_t> cellOf(np), cellStart(nCells + 1, 0), order(np);
     for (std::size_t i = 0; i < np; ++i)
     {
-        const Vec3 q = (x_[i] - lo)/h;
-        const int ix = std::min(static_cast<int>(q.x()), n[0] - 1);
-        const int iy = std::min(static_cast<int>(q.y()), n[1] - 1);
-        const int iz = std::min(static_cast<int>(q.z()), n[2] - 1);
-        cellOf[i] = (ix*n[1] + iy)*n[2] + iz;
+        cellOf[i] = grid.indexOf(x_[i]);
         ++cellStart[cellOf[i] + 1];
     }
     for (std::size_t c = 0; c < nCells; ++c) cellStart[c + 1] += cellStart[c];
@@ -1305,7 +1273,8 @@ void Engine::rebuild()
     {
         const std::int32_t i = order[oi];
         const int c = cellOf[i];
-        const int ix = c/(n[1]*n[2]), iy = (c/n[2]) % n[1], iz = c % n[2];
+        const std::array<int, 3> ci = grid.coordinates(c);
+        const int ix = ci[0], iy = ci[1], iz = ci[2];
         const Vec3 xi = x_[i];
         const double ri = r_[i];
         std::size_t count = 0;
@@ -1321,7 +1290,7 @@ void Engine::rebuild()
                 {
                     const int jz = iz + dz;
                     if (jz < 0 || jz >= n[2]) continue;
-                    const int cj = (jx*n[1] + jy)*n[2] + jz;
+                    const int cj = grid.index(jx, jy, jz);
                     if (cj < c) continue;
                     const std::int32_t first = cj == c ? static_cast<std::int32_t>(oi) + 1 : cellStart[cj];
                     for (std::int32_t oj = first; oj < cellStart[cj + 1]; ++oj)
@@ -1420,17 +1389,13 @@ void Engine::rebuild()
         pending_.clear();
     }
 
-    buildWallList(lo, h, n, cellStart);
+    buildWallList(grid, cellStart);
     for (std::size_t p = 0; p < walls_.nPatches(); ++p) wallDispAtBuild_[p] = walls_.patches[p].displacement;
     listValid_ = true;
     ++builds_;
 }
 
-void Engine::buildWallList
-(
-    const Vec3& lo, double h, const std::array<int, 3>& n,
-    const std::vector<std::int32_t>& cellStart
-)
+void Engine::buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart)
 {
     wallList_.clear();
     const std::size_t nt = walls_.nTriangles();
@@ -1440,18 +1405,11 @@ void Engine::buildWallList
     double rMax = 0;
     for (const double r : r_) rMax = std::max(rMax, r);
     const double reach = rMax + skin_;
-    const double halfDiag = 0.5*std::sqrt(3.0)*h;
+    const double halfDiag = 0.5*std::sqrt(3.0)*grid.h;
 
     // Particle order within cells (identity when the particles are sorted).
     std::vector<std::int32_t> order(np), fill(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t i = 0; i < np; ++i)
-    {
-        const Vec3 q = (x_[i] - lo)/h;
-        const int ix = std::min(static_cast<int>(q.x()), n[0] - 1);
-        const int iy = std::min(static_cast<int>(q.y()), n[1] - 1);
-        const int iz = std::min(static_cast<int>(q.z()), n[2] - 1);
-        order[fill[(ix*n[1] + iy)*n[2] + iz]++] = static_cast<std::int32_t>(i);
-    }
+    for (std::size_t i = 0; i < np; ++i) order[fill[grid.indexOf(x_[i])]++] = static_cast<std::int32_t>(i);
 
     std::vector<WallPair> pairs;
     for (std::size_t t = 0; t < nt; ++t)
@@ -1462,23 +1420,15 @@ void Engine::buildWallList
         const Vec3 bmin = A.cwiseMin(B).cwiseMin(C) - Vec3::Constant(reach);
         const Vec3 bmax = A.cwiseMax(B).cwiseMax(C) + Vec3::Constant(reach);
         int c0[3], c1[3];
-        bool empty = false;
-        for (int d = 0; d < 3; ++d)
-        {
-            const double q0 = std::floor((bmin[d] - lo[d])/h), q1 = std::floor((bmax[d] - lo[d])/h);
-            if (q1 < 0 || q0 > n[d] - 1) { empty = true; break; }
-            c0[d] = static_cast<int>(std::max(q0, 0.0));
-            c1[d] = static_cast<int>(std::min(q1, static_cast<double>(n[d] - 1)));
-        }
-        if (empty) continue;
+        if (!grid.cellRange(bmin, bmax, c0, c1)) continue;
         const Vec3& nrm = walls_.normal[t];
         for (int ix = c0[0]; ix <= c1[0]; ++ix)
         for (int iy = c0[1]; iy <= c1[1]; ++iy)
         for (int iz = c0[2]; iz <= c1[2]; ++iz)
         {
-            const int cell = (ix*n[1] + iy)*n[2] + iz;
+            const int cell = grid.index(ix, iy, iz);
             if (cellStart[cell] == cellStart[cell + 1]) continue;
-            const Vec3 centre = lo + h*Vec3(ix + 0.5, iy + 0.5, iz + 0.5);
+            const Vec3 centre = grid.centre(ix, iy, iz);
             if (std::abs(nrm.dot(centre - A)) > halfDiag + reach) continue;
             for (std::int32_t k = cellStart[cell]; k < cellStart[cell + 1]; ++k)
             {

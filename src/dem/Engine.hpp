@@ -40,6 +40,8 @@
 
 namespace dem {
 
+struct CellGrid;
+
 struct EngineSettings
 {
     //- Verlet skin [m]. <= 0: half the smallest particle radius at the first
@@ -331,9 +333,8 @@ private:
     void selectWallContacts(std::int32_t i, std::vector<Candidate>& cands);
     void rebuild();
     void extractHistories();
-    void sortParticles(const Vec3& lo, double h, const std::array<int, 3>& n);
-    void buildWallList(const Vec3& lo, double h, const std::array<int, 3>& n,
-                       const std::vector<std::int32_t>& cellStart);
+    void sortParticles(const CellGrid& grid);
+    void buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart);
     void invalidate();
     void notifyObservers();
     std::size_t appendOwned();

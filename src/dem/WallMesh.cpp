@@ -1,6 +1,7 @@
 #include "dem/WallMesh.hpp"
 
 #include "dem/Error.hpp"
+#include "dem/Grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -145,23 +146,6 @@ int WallMesh::addPatch
     return patch;
 }
 
-namespace {
-
-struct KeyHash
-{
-    std::size_t operator()(const std::array<std::int64_t, 3>& k) const
-    {
-        std::uint64_t h = 1469598103934665603ull;
-        for (const std::int64_t v : k)
-        {
-            h ^= static_cast<std::uint64_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-        }
-        return static_cast<std::size_t>(h);
-    }
-};
-
-} // namespace
-
 void WallMesh::finalize(double smoothAngle)
 {
     const std::size_t nt = nTriangles();
@@ -186,19 +170,16 @@ void WallMesh::finalize(double smoothAngle)
         }
     }
     const double tol = 1e-9*std::max((hi - lo).norm(), 1e-300);
-    std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::int32_t>, KeyHash> grid;
+    CellMap<std::vector<std::int32_t>> grid;
     std::vector<Vec3> weldPos;
     auto weld = [&](const Vec3& p) -> std::int32_t
     {
-        const std::array<std::int64_t, 3> k{
-            static_cast<std::int64_t>(std::floor((p.x() - lo.x())/tol)),
-            static_cast<std::int64_t>(std::floor((p.y() - lo.y())/tol)),
-            static_cast<std::int64_t>(std::floor((p.z() - lo.z())/tol))};
+        const CellKey k = cellKey(p, lo, tol);
         for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
         for (std::int64_t dz = -1; dz <= 1; ++dz)
         {
-            auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+            auto it = grid.find({{k[0] + dx, k[1] + dy, k[2] + dz}});
             if (it == grid.end()) continue;
             for (const std::int32_t id : it->second)
             {

@@ -16,6 +16,7 @@ set(DEM_TESTS
   SortedGhostsTest
   ParticleArraysTest
   SphereTest
+  GridTest
 )
 foreach(t ${DEM_TESTS})
   add_executable(dem${t} ${t}.cpp)
