@@ -20,6 +20,7 @@ Description
 #include "dictionary.H"
 #include "wordList.H"
 #include "vector.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -67,6 +68,26 @@ word getChoice
 (
     const dictionary& dict, const word& key, const wordList& choices,
     const word& deflt
+);
+
+//- An optional word of an Enum's names, as its enumerator (a wrong word
+//  stops the run listing the names, as getChoice)
+template<class EnumType>
+EnumType getEnum
+(
+    const dictionary& dict, const word& key, const Enum<EnumType>& names,
+    EnumType deflt
+)
+{
+    return names.get(getChoice(dict, key, names.names(), names[deflt]));
+}
+
+//- Stop on a word w of keyword key that is not among allowed (a misspelt
+//  model name): names the file, the keyword, the word and the allowed words
+void unknownWord
+(
+    const dictionary& dict, const word& key, const word& w,
+    const wordList& allowed
 );
 
 //- A mandatory sub-dictionary (the error names it when it is missing)

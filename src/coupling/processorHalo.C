@@ -128,23 +128,15 @@ void cellBox(const fvMesh& mesh, label c, point& lo, point& hi)
 } // namespace
 
 
-// * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
 
-Foam::processorHalo::processorHalo
-(
-    const fvMesh& mesh,
-    scalar width,
-    const labelList& wallPatches
-)
-:
-    mesh_(mesh),
-    width_(width)
+Foam::processorHalo::nearSet Foam::processorHalo::findNearCells() const
 {
-    const polyBoundaryMesh& bm = mesh.boundaryMesh();
-    const pointField& pts = mesh.points();
-    const vector grow(width, width, width);
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    const pointField& pts = mesh_.points();
+    const vector grow(width_, width_, width_);
 
-    // 1. The processor faces, grown by the halo width
+    // The processor faces, grown by the halo width
     std::vector<point> pfLo, pfHi;
     forAll(bm, patchi)
     {
@@ -158,47 +150,40 @@ Foam::processorHalo::processorHalo
             pfHi.push_back(hi + grow);
         }
     }
-    const boxIndex procFaces(pfLo, pfHi, width);
+    const boxIndex procFaces(pfLo, pfHi, width_);
 
-    // 2. This processor's cells within the halo width of a processor face
-    std::vector<label> nearCells;
-    std::vector<point> nearLo, nearHi;
-    nearCell_.assign(mesh.nCells(), 0);
-    for (label c = 0; c < mesh.nCells(); ++c)
+    // This processor's cells within the halo width of a processor face
+    nearSet near;
+    for (label c = 0; c < mesh_.nCells(); ++c)
     {
         point lo, hi;
-        cellBox(mesh, c, lo, hi);
+        cellBox(mesh_, c, lo, hi);
         if (procFaces.any(lo, hi))
         {
-            nearCell_[c] = 1;
-            nearCells.push_back(c);
-            nearLo.push_back(lo);
-            nearHi.push_back(hi);
+            near.cells.push_back(c);
+            near.lo.push_back(lo);
+            near.hi.push_back(hi);
         }
     }
+    return near;
+}
 
-    // 3. Every processor's near cells' boxes (once, at the set-up)
-    List<pointField> allBoxes(Pstream::nProcs());
-    {
-        pointField& mine = allBoxes[Pstream::myProcNo()];
-        mine.setSize(2*nearLo.size());
-        for (std::size_t k = 0; k < nearLo.size(); ++k)
-        {
-            mine[2*k] = nearLo[k];
-            mine[2*k + 1] = nearHi[k];
-        }
-    }
-    Pstream::gatherList(allBoxes);
-    Pstream::scatterList(allBoxes);
 
-    // 4. Neighbours: processors with a near cell within the width of one of ours
-    std::vector<point> grownLo(nearLo.size()), grownHi(nearHi.size());
-    for (std::size_t k = 0; k < nearLo.size(); ++k)
+Foam::labelList Foam::processorHalo::findNeighbours
+(
+    const nearSet& near,
+    const List<pointField>& allBoxes
+) const
+{
+    // Processors with a near cell within the width of one of ours
+    const vector grow(width_, width_, width_);
+    std::vector<point> grownLo(near.lo.size()), grownHi(near.hi.size());
+    for (std::size_t k = 0; k < near.lo.size(); ++k)
     {
-        grownLo[k] = nearLo[k] - grow;
-        grownHi[k] = nearHi[k] + grow;
+        grownLo[k] = near.lo[k] - grow;
+        grownHi[k] = near.hi[k] + grow;
     }
-    const boxIndex mineGrown(grownLo, grownHi, width);
+    const boxIndex mineGrown(grownLo, grownHi, width_);
     DynamicList<label> nbrs;
     for (label q = 0; q < Pstream::nProcs(); ++q)
     {
@@ -213,105 +198,159 @@ Foam::processorHalo::processorHalo
             }
         }
     }
-    procs_.transfer(nbrs);
+    labelList out;
+    out.transfer(nbrs);
+    return out;
+}
 
-    // 5. To each neighbour: our near cells within the width of its near cells,
-    //    with their face planes, and our wall faces within the width
+
+void Foam::processorHalo::packFor
+(
+    const pointField& theirBoxes,
+    const nearSet& near,
+    const labelList& wallPatches,
+    buffer& s
+) const
+{
+    // Our near cells within the width of the neighbour's near cells, with
+    // their face planes, and our wall faces within the width
+    const vector grow(width_, width_, width_);
+    std::vector<point> lo, hi;
+    for (label m = 0; 2*m + 1 < theirBoxes.size(); ++m)
+    {
+        lo.push_back(theirBoxes[2*m] - grow);
+        hi.push_back(theirBoxes[2*m + 1] + grow);
+    }
+    const boxIndex theirs(lo, hi, width_);
+    const labelList& own = mesh_.faceOwner();
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    std::vector<label> chosen;
+    for (std::size_t m = 0; m < near.cells.size(); ++m)
+    {
+        if (theirs.any(near.lo[m], near.hi[m])) chosen.push_back(label(m));
+    }
+    put(s, label(chosen.size()));
+    for (const label m : chosen)
+    {
+        const label c = near.cells[m];
+        put(s, c);
+        put(s, near.lo[m]);
+        put(s, near.hi[m]);
+        const cell& cf = mesh_.cells()[c];
+        put(s, label(cf.size()));
+        for (const label f : cf)
+        {
+            put(s, Cf[f]);
+            put(s, own[f] == c ? Sf[f] : -Sf[f]);
+        }
+    }
+    // Wall faces
+    const polyBoundaryMesh& bm = mesh_.boundaryMesh();
+    const pointField& pts = mesh_.points();
+    label nWall = 0;
+    buffer w;
+    for (const label patchi : wallPatches)
+    {
+        const polyPatch& pp = bm[patchi];
+        forAll(pp, fi)
+        {
+            const face& f = pp[fi];
+            point flo, fhi;
+            faceBox(f, pts, flo, fhi);
+            if (!theirs.any(flo, fhi)) continue;
+            ++nWall;
+            put(w, patchi);
+            put(w, label(fi));
+            put(w, label(f.size()));
+            for (const label p : f) put(w, pts[p]);
+        }
+    }
+    put(s, nWall);
+    s.insert(s.end(), w.begin(), w.end());
+}
+
+
+void Foam::processorHalo::unpackFrom(label k, const buffer& r)
+{
+    std::size_t pos = 0;
+    const label nc = get<label>(r, pos);
+    for (label m = 0; m < nc; ++m)
+    {
+        cellNbr_.push_back(k);
+        cellId_.push_back(get<label>(r, pos));
+        cellMin_.push_back(get<point>(r, pos));
+        cellMax_.push_back(get<point>(r, pos));
+        const label nf = get<label>(r, pos);
+        for (label f = 0; f < nf; ++f)
+        {
+            faceCentre_.push_back(get<point>(r, pos));
+            faceArea_.push_back(get<vector>(r, pos));
+        }
+        faceStart_.push_back(label(faceCentre_.size()));
+    }
+    const label nw = get<label>(r, pos);
+    for (label m = 0; m < nw; ++m)
+    {
+        remoteWallFace wf;
+        wf.nbr = k;
+        wf.patch = get<label>(r, pos);
+        wf.face = get<label>(r, pos);
+        const label np = get<label>(r, pos);
+        for (label p = 0; p < np; ++p) wf.points.push_back(get<point>(r, pos));
+        walls_.push_back(std::move(wf));
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
+
+Foam::processorHalo::processorHalo
+(
+    const fvMesh& mesh,
+    scalar width,
+    const labelList& wallPatches
+)
+:
+    mesh_(mesh),
+    width_(width)
+{
+    // This processor's cells near a processor face
+    const nearSet near = findNearCells();
+    nearCell_.assign(mesh.nCells(), 0);
+    for (const label c : near.cells) nearCell_[c] = 1;
+
+    // Every processor's near cells' boxes (once, at the set-up)
+    List<pointField> allBoxes(Pstream::nProcs());
+    {
+        pointField& mine = allBoxes[Pstream::myProcNo()];
+        mine.setSize(2*near.lo.size());
+        for (std::size_t k = 0; k < near.lo.size(); ++k)
+        {
+            mine[2*k] = near.lo[k];
+            mine[2*k + 1] = near.hi[k];
+        }
+    }
+    Pstream::gatherList(allBoxes);
+    Pstream::scatterList(allBoxes);
+    procs_ = findNeighbours(near, allBoxes);
+
+    // To each neighbour what it needs of ours; from each what we need
     const label nNbr = procs_.size();
     std::vector<buffer> send(nNbr), recv;
-    const labelList& own = mesh.faceOwner();
-    const vectorField& Cf = mesh.faceCentres();
-    const vectorField& Sf = mesh.faceAreas();
     forAll(procs_, k)
     {
-        const pointField& b = allBoxes[procs_[k]];
-        std::vector<point> lo, hi;
-        for (label m = 0; 2*m + 1 < b.size(); ++m)
-        {
-            lo.push_back(b[2*m] - grow);
-            hi.push_back(b[2*m + 1] + grow);
-        }
-        const boxIndex theirs(lo, hi, width);
-        buffer& s = send[k];
-        std::vector<label> chosen;
-        for (std::size_t m = 0; m < nearCells.size(); ++m)
-        {
-            if (theirs.any(nearLo[m], nearHi[m])) chosen.push_back(label(m));
-        }
-        put(s, label(chosen.size()));
-        for (const label m : chosen)
-        {
-            const label c = nearCells[m];
-            put(s, c);
-            put(s, nearLo[m]);
-            put(s, nearHi[m]);
-            const cell& cf = mesh.cells()[c];
-            put(s, label(cf.size()));
-            for (const label f : cf)
-            {
-                put(s, Cf[f]);
-                put(s, own[f] == c ? Sf[f] : -Sf[f]);
-            }
-        }
-        // Wall faces
-        label nWall = 0;
-        buffer w;
-        for (const label patchi : wallPatches)
-        {
-            const polyPatch& pp = bm[patchi];
-            forAll(pp, fi)
-            {
-                const face& f = pp[fi];
-                point flo, fhi;
-                faceBox(f, pts, flo, fhi);
-                if (!theirs.any(flo, fhi)) continue;
-                ++nWall;
-                put(w, patchi);
-                put(w, label(fi));
-                put(w, label(f.size()));
-                for (const label p : f) put(w, pts[p]);
-            }
-        }
-        put(s, nWall);
-        s.insert(s.end(), w.begin(), w.end());
+        packFor(allBoxes[procs_[k]], near, wallPatches, send[k]);
     }
-    exchange(send, recv, 7101);
-
-    // 6. The registry and the remote wall faces
+    exchange(send, recv, haloSetUp);
     faceStart_.push_back(0);
     forAll(procs_, k)
     {
-        const buffer& r = recv[k];
-        std::size_t pos = 0;
-        const label nc = get<label>(r, pos);
-        for (label m = 0; m < nc; ++m)
-        {
-            cellNbr_.push_back(k);
-            cellId_.push_back(get<label>(r, pos));
-            cellMin_.push_back(get<point>(r, pos));
-            cellMax_.push_back(get<point>(r, pos));
-            const label nf = get<label>(r, pos);
-            for (label f = 0; f < nf; ++f)
-            {
-                faceCentre_.push_back(get<point>(r, pos));
-                faceArea_.push_back(get<vector>(r, pos));
-            }
-            faceStart_.push_back(label(faceCentre_.size()));
-        }
-        const label nw = get<label>(r, pos);
-        for (label m = 0; m < nw; ++m)
-        {
-            remoteWallFace wf;
-            wf.nbr = k;
-            wf.patch = get<label>(r, pos);
-            wf.face = get<label>(r, pos);
-            const label np = get<label>(r, pos);
-            for (label p = 0; p < np; ++p) wf.points.push_back(get<point>(r, pos));
-            walls_.push_back(std::move(wf));
-        }
+        unpackFrom(k, recv[k]);
     }
 
-    // 7. The registry boxes grown by the width, for the queries at a point
+    // The registry boxes grown by the width, for the queries at a point
+    const vector grow(width, width, width);
     std::vector<point> regLo(cellId_.size()), regHi(cellId_.size());
     for (std::size_t k = 0; k < cellId_.size(); ++k)
     {
@@ -375,7 +414,7 @@ void Foam::processorHalo::exchange
 (
     const std::vector<buffer>& send,
     std::vector<buffer>& recv,
-    int tag
+    messageTag tag
 ) const
 {
     const label n = procs_.size();

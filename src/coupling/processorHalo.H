@@ -43,6 +43,17 @@ class processorHalo
 {
 public:
 
+    //- The tags of the messages between neighbours (exchange() uses tag and
+    //  tag + 1: sizes, then data)
+    enum messageTag : int
+    {
+        haloSetUp = 7101,       //!< the registry of the neighbours' cells
+        migration = 7201,       //!< particles that change processor
+        ghostLists = 7301,      //!< the ghosts of a refresh
+        ghostMotion = 7401,     //!< the ghosts' motion of a sub-step
+        remoteErosion = 7501    //!< erosion of the neighbours' faces held here
+    };
+
     //- A wall face of a neighbour, within the halo width of this subdomain
     struct remoteWallFace
     {
@@ -105,6 +116,37 @@ private:
     std::unique_ptr<boxIndex> registry_;
     mutable std::vector<label> candidates_;
 
+    //- This processor's cells within the halo width of a processor face,
+    //  with their bounding boxes
+    struct nearSet
+    {
+        std::vector<label> cells;
+        std::vector<point> lo, hi;
+    };
+
+    nearSet findNearCells() const;
+
+    //- The processors with a near cell within the halo width of one of ours
+    //  (allBoxes: every processor's near cells' boxes, lo and hi in turn)
+    labelList findNeighbours
+    (
+        const nearSet& near,
+        const List<pointField>& allBoxes
+    ) const;
+
+    //- What a neighbour with near-cell boxes theirBoxes needs of ours: our
+    //  near cells within the width (boxes, face planes) and our wall faces
+    void packFor
+    (
+        const pointField& theirBoxes,
+        const nearSet& near,
+        const labelList& wallPatches,
+        buffer& s
+    ) const;
+
+    //- The registry cells and wall faces from neighbour k
+    void unpackFrom(label k, const buffer& r);
+
 public:
 
     //- Set up for a halo width [m] and the mesh patches that are DEM walls
@@ -137,7 +179,7 @@ public:
     (
         const std::vector<buffer>& send,
         std::vector<buffer>& recv,
-        int tag
+        messageTag tag
     ) const;
 
     //- The same when every size is known on both sides (recv[k] sized)

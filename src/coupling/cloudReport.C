@@ -1,0 +1,307 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "cloudReport.H"
+
+using namespace Foam;
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+cloudReport::cloudReport(const fvMesh& mesh, const demWalls& walls)
+:
+    mesh_(mesh),
+    walls_(walls),
+    seconds_{{0, 0, 0, 0}},
+    particleSteps_(0),
+    nSubStepsAll_(0),
+    maxOverlapRatio_(0)
+{
+    totals_.massLeftPatch.setSize(mesh.boundaryMesh().size(), Zero);
+}
+
+
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
+
+std::pair<scalar, scalar> cloudReport::erodedVolumes
+(
+    const wallErosion& erosion
+) const
+{
+    scalar vS = 0, vF = 0;
+    for (label wi = 0; wi < walls_.size(); ++wi)
+    {
+        const erosion::PatchTotals t = erosion.totals(wi);
+        vS += t.erosionVolumeSIEM;
+        vF += t.erosionVolumeFinnie;
+    }
+    reduce(vS, sumOp<scalar>());
+    reduce(vF, sumOp<scalar>());
+    return {vS, vF};
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void cloudReport::injected(scalar mass)
+{
+    totals_.massInjected += mass;
+    ++totals_.nInjected;
+}
+
+
+void cloudReport::left(label patchi, scalar mass)
+{
+    totals_.massLeft += mass;
+    ++totals_.nLeft;
+    if (patchi >= 0)
+    {
+        totals_.massLeftPatch[patchi] += mass;
+    }
+}
+
+
+void cloudReport::subStep(const dem::Engine& engine)
+{
+    for (const dem::WallContact& c : engine.wallContacts())
+    {
+        maxOverlapRatio_ = max(maxOverlapRatio_, c.overlap/c.radius);
+    }
+    particleSteps_ += double(engine.ownedCount());
+    ++nSubStepsAll_;
+}
+
+
+void cloudReport::openTotalsFile(const wallErosion& erosion)
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const fileName dir = mesh_.time().globalPath()/"postProcessing"/"demCloud";
+    mkDir(dir);
+    totalsFile_.reset
+    (
+        new OFstream(dir/("erosionTotals_" + mesh_.time().timeName() + ".dat"))
+    );
+    OFstream& os = totalsFile_();
+    os  << "# time particles massInjected massLeft";
+    for (label wi = 0; wi < walls_.size(); ++wi)
+    {
+        const word& n = walls_.name(wi);
+        os  << " " << n << ":shearImpactEnergy"
+            << " " << n << ":erosionVolumeSIEM"
+            << " " << n << ":erosionVolumeFinnie"
+            << " " << n << ":wallImpacts";
+    }
+    os  << nl;
+}
+
+
+void cloudReport::writeTotals
+(
+    const dem::Engine& engine,
+    const wallErosion& erosion
+)
+{
+    if (!erosion.active())
+    {
+        return;
+    }
+    List<scalarList> totals(walls_.size(), scalarList(4, Zero));
+    forAll(totals, wi)
+    {
+        const erosion::PatchTotals t = erosion.totals(wi);
+        totals[wi][0] = t.shearImpactEnergy;
+        totals[wi][1] = t.erosionVolumeSIEM;
+        totals[wi][2] = t.erosionVolumeFinnie;
+        totals[wi][3] = t.wallImpacts;
+        for (scalar& x : totals[wi]) reduce(x, sumOp<scalar>());
+    }
+    const label nP = returnReduce(label(engine.ownedCount()), sumOp<label>());
+    const scalar mIn = returnReduce(totals_.massInjected, sumOp<scalar>());
+    const scalar mOut = returnReduce(totals_.massLeft, sumOp<scalar>());
+    if (Pstream::master() && totalsFile_.valid())
+    {
+        OFstream& os = totalsFile_();
+        os  << mesh_.time().value() << " " << nP << " " << mIn << " " << mOut;
+        for (const scalarList& t : totals)
+        {
+            for (const scalar x : t) os << " " << x;
+        }
+        os  << nl;
+        os.flush();
+    }
+}
+
+
+void cloudReport::logStep
+(
+    const dem::Engine& engine,
+    label nSubSteps,
+    scalar h,
+    const wallErosion& erosion,
+    const particleMigration* migration,
+    const fluidCoupling& fluid,
+    bool coupled
+) const
+{
+    const label nP = returnReduce(label(engine.ownedCount()), sumOp<label>());
+    const scalar mIn = returnReduce(totals_.massInjected, sumOp<scalar>());
+    const scalar mOut = returnReduce(totals_.massLeft, sumOp<scalar>());
+    const scalar ovl = returnReduce(maxOverlapRatio_, maxOp<scalar>());
+    Info<< "demCloud: particles " << nP
+        << ", sub-steps " << nSubSteps << " x " << h << " s"
+        << ", max wall overlap/R " << ovl
+        << ", injected " << mIn << " kg, left " << mOut << " kg";
+    if (erosion.active())
+    {
+        const auto v = erodedVolumes(erosion);
+        Info<< ", eroded SIEM " << v.first << " m3, Finnie " << v.second << " m3";
+    }
+    if (migration)
+    {
+        Info<< ", ghosts "
+            << returnReduce(label(engine.ghostCount()), sumOp<label>())
+            << ", moved between processors "
+            << returnReduce(migration->nMigrated(), sumOp<label>());
+    }
+    Info<< endl;
+    if (coupled)
+    {
+        Info<< "demCloud: momentum exchange: gas source " << fluid.gasSource()
+            << " N, drag on the particles " << fluid.particleDrag() << " N"
+            << endl;
+    }
+}
+
+
+void cloudReport::reportBalance
+(
+    const dem::Engine& engine,
+    const particleMigration& migration
+) const
+{
+    // A few numbers per processor (not particle data)
+    List<labelList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = labelList
+    ({
+        label(engine.ownedCount()), label(engine.ghostCount()),
+        migration.nSent(), migration.halo().procs().size(),
+        migration.nMigrated(), migration.nRefreshes()
+    });
+    Pstream::gatherList(all);
+    if (Pstream::master())
+    {
+        Info<< "demCloud: per processor: particles, ghosts held, ghosts sent,"
+            << " neighbours, moved out, refreshes" << nl;
+        forAll(all, p)
+        {
+            Info<< "    processor" << p << "  " << all[p][0] << " " << all[p][1]
+                << " " << all[p][2] << " " << all[p][3] << " " << all[p][4]
+                << " " << all[p][5] << nl;
+        }
+        Info<< endl;
+    }
+}
+
+
+void cloudReport::summaryMigration(const particleMigration& migration) const
+{
+    auto slowest = [](scalar t) { return returnReduce(t, maxOp<scalar>()); };
+    const processorHalo& halo = migration.halo();
+    const scalar nSub = max(scalar(nSubStepsAll_), scalar(1));
+    const scalar msgs = returnReduce(halo.messagesSent(), sumOp<scalar>());
+    const scalar bytes = returnReduce(halo.bytesSent(), sumOp<scalar>());
+    Info<< nl << "    processor messages       " << msgs
+        << " (" << msgs/nSub << " per sub-step), bytes " << bytes
+        << " (" << bytes/nSub << " per sub-step; " << nSubStepsAll_
+        << " sub-steps, "
+        << returnReduce(migration.nRefreshes(), maxOp<label>())
+        << " refreshes)";
+    Info<< nl << "    moves between processors "
+        << returnReduce(migration.nMigrated(), sumOp<label>())
+        << ", of them "
+        << returnReduce(migration.nWallMoves(), sumOp<label>())
+        << " during a wall contact (which ends there and starts anew)";
+    Info<< nl << "    refreshes " << slowest(migration.timeRefresh())
+        << " s, the all-reduce of the refresh decision (with the"
+        << " waiting for the slowest processor) "
+        << slowest(migration.timeWait()) << " s";
+    Info<< nl << "    processor exchanges "
+        << slowest(seconds_[int(part::halo)]) << " s (moves, ghost"
+        << " lists, and the waiting for the slowest processor; the"
+        << " ghosts' motion is in the engine's time)";
+}
+
+
+void cloudReport::summary
+(
+    const dem::Engine& engine,
+    const wallErosion& erosion,
+    const particleMigration* migration
+) const
+{
+    const label nP = returnReduce(label(engine.ownedCount()), sumOp<label>());
+    Info<< nl << "demCloud summary" << nl
+        << "    particles in the domain  " << nP << nl
+        << "    injected                 "
+        << returnReduce(totals_.nInjected, sumOp<label>()) << " ("
+        << returnReduce(totals_.massInjected, sumOp<scalar>()) << " kg)" << nl
+        << "    left the domain          "
+        << returnReduce(totals_.nLeft, sumOp<label>()) << " ("
+        << returnReduce(totals_.massLeft, sumOp<scalar>()) << " kg)" << nl;
+    forAll(totals_.massLeftPatch, patchi)
+    {
+        const scalar m =
+            returnReduce(totals_.massLeftPatch[patchi], sumOp<scalar>());
+        if (m > 0)
+        {
+            Info<< "        through " << mesh_.boundaryMesh()[patchi].name()
+                << "  " << m << " kg" << nl;
+        }
+    }
+    // Work summed over the processors, times of the slowest
+    auto slowest = [](scalar t) { return returnReduce(t, maxOp<scalar>()); };
+    const scalar steps = returnReduce(particleSteps_, sumOp<scalar>());
+    const scalar tAll = slowest
+    (
+        seconds_[0] + seconds_[1] + seconds_[2] + seconds_[3]
+    );
+    if (tAll > 0)
+    {
+        Info<< "    particle-steps           " << steps << " in "
+            << tAll << " s (" << steps/tAll << " per s): DEM engine "
+            << slowest(seconds_[int(part::engine)])
+            << " s, fluid forces and injection "
+            << slowest(seconds_[int(part::forces)])
+            << " s, cell search " << slowest(seconds_[int(part::locate)]) << " s";
+        if (migration)
+        {
+            summaryMigration(*migration);
+        }
+        Info<< nl;
+    }
+    if (erosion.active())
+    {
+        for (label wi = 0; wi < walls_.size(); ++wi)
+        {
+            const erosion::PatchTotals t = erosion.totals(wi);
+            Info<< "    " << walls_.name(wi)
+                << ": shear impact energy "
+                << returnReduce(t.shearImpactEnergy, sumOp<scalar>())
+                << " J, erosion volume SIEM "
+                << returnReduce(t.erosionVolumeSIEM, sumOp<scalar>())
+                << " m3, Finnie "
+                << returnReduce(t.erosionVolumeFinnie, sumOp<scalar>())
+                << " m3, impacts "
+                << returnReduce(t.wallImpacts, sumOp<scalar>()) << nl;
+        }
+    }
+    Info<< endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::cloudReport
+
+Description
+    What the cloud tells its user: the mass book-keeping (injected, left,
+    per patch), the log line of a CFD step, the per-patch erosion totals in
+    postProcessing/demCloud/erosionTotals_<startTime>.dat, the per-processor
+    balance at write times, and the summary with the timers at the end.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cloudReport_H
+#define cloudReport_H
+
+#include "fvMesh.H"
+#include "OFstream.H"
+
+#include "demWalls.H"
+#include "wallErosion.H"
+#include "particleMigration.H"
+#include "fluidCoupling.H"
+#include "dem/Engine.hpp"
+
+#include <array>
+
+namespace Foam
+{
+
+class cloudReport
+{
+public:
+
+    //- Particles and mass in and out (kept in the restart state)
+    struct massTotals
+    {
+        scalar massInjected = 0;
+        scalar massLeft = 0;
+        label nInjected = 0;
+        label nLeft = 0;
+        //- Mass that left through each mesh patch
+        scalarList massLeftPatch;
+    };
+
+    //- The parts of a sub-step whose wall-clock time is kept
+    enum class part { forces, engine, locate, halo };
+
+private:
+
+    const fvMesh& mesh_;
+    const demWalls& walls_;
+    massTotals totals_;
+    std::array<scalar, 4> seconds_;
+    //- Particle-steps and sub-steps (this processor)
+    scalar particleSteps_;
+    label nSubStepsAll_;
+    //- Largest wall overlap over the radius in the last CFD step
+    scalar maxOverlapRatio_;
+    autoPtr<OFstream> totalsFile_;
+
+    //- The summary's lines of a decomposed run
+    void summaryMigration(const particleMigration& migration) const;
+
+    //- Erosion volumes (SIEM, Finnie) of all patches, summed over processors
+    std::pair<scalar, scalar> erodedVolumes(const wallErosion& erosion) const;
+
+public:
+
+    cloudReport(const fvMesh& mesh, const demWalls& walls);
+
+    massTotals& totals() { return totals_; }
+    const massTotals& totals() const { return totals_; }
+
+    // Book-keeping
+
+        void injected(scalar mass);
+        void left(label patchi, scalar mass);
+        void time(part p, scalar seconds) { seconds_[int(p)] += seconds; }
+        //- A sub-step done with n particles, its wall contacts
+        void subStep(const dem::Engine& engine);
+        void beginStep() { maxOverlapRatio_ = 0; }
+
+    // Output
+
+        //- Open the totals file (master) with its header
+        void openTotalsFile(const wallErosion& erosion);
+
+        //- A line of the totals file (collective)
+        void writeTotals(const dem::Engine& engine, const wallErosion& erosion);
+
+        //- The log lines of a CFD step (collective)
+        void logStep
+        (
+            const dem::Engine& engine,
+            label nSubSteps,
+            scalar h,
+            const wallErosion& erosion,
+            const particleMigration* migration,
+            const fluidCoupling& fluid,
+            bool coupled
+        ) const;
+
+        //- Per-processor particles and halo sizes (collective)
+        void reportBalance
+        (
+            const dem::Engine& engine,
+            const particleMigration& migration
+        ) const;
+
+        //- Summary at the end of the run (collective)
+        void summary
+        (
+            const dem::Engine& engine,
+            const wallErosion& erosion,
+            const particleMigration* migration
+        ) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,490 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "demSettings.H"
+#include "checkedDictionary.H"
+#include "wallPolyPatch.H"
+#include "FlatOutput.H"
+
+using namespace Foam;
+namespace cd = Foam::checkedDictionary;
+
+namespace
+{
+
+// Defaults of physics 1.6 and doc/demProperties.md
+constexpr scalar defaultRayleighFraction = 0.2;
+constexpr label defaultStepsPerContact = 20;
+constexpr label maxStepsPerContact = 100000;
+constexpr scalar defaultMaxOverlap = 0.1;
+constexpr scalar defaultAlphaMin = 0.3;
+constexpr scalar defaultInterpolationUpdate = 0.05;
+constexpr scalar defaultLambda = 0.25;
+constexpr scalar defaultLinearStiffnessRatio = 2.0/7.0;
+
+} // End anonymous namespace
+
+
+const Enum<demSettings::couplingMode> demSettings::couplingModeNames
+({
+    {couplingMode::oneWay, "oneWay"},
+    {couplingMode::twoWay, "twoWay"},
+    {couplingMode::fourWay, "fourWay"}
+});
+
+const Enum<demSettings::couplingFormulation>
+demSettings::couplingFormulationNames
+({
+    {couplingFormulation::A, "A"},
+    {couplingFormulation::B, "B"}
+});
+
+const Enum<demSettings::interpolationScheme>
+demSettings::interpolationSchemeNames
+({
+    {interpolationScheme::cellPoint, "cellPoint"},
+    {interpolationScheme::cell, "cell"}
+});
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+demSettings::demSettings(const fvMesh& mesh)
+:
+    dict_
+    (
+        IOobject
+        (
+            "demProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    dtRequested_(0),
+    logInterval_(1)
+{
+    cd::checkKeywords
+    (
+        dict_,
+        {
+            "particleMaterials", "wallMaterials", "walls", "interactions",
+            "injection", "coupling", "erosion", "timeStep", "logInterval"
+        }
+    );
+    logInterval_ =
+        dict_.found("logInterval")
+      ? cd::getLabel(dict_, "logInterval", 1, labelMax)
+      : 1;
+    readCoupling();
+    readTimeStep();
+    readErosion();
+    readMaterials();
+    readPairs();
+}
+
+
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
+
+void demSettings::readTimeStep()
+{
+    engine_.particleCollisions = coupling_.collisions;
+    if (!dict_.isDict("timeStep"))
+    {
+        return;
+    }
+    const dictionary& ts = dict_.subDict("timeStep");
+    cd::checkKeywords
+    (
+        ts,
+        {
+            "deltaT", "rayleighFraction", "stepsPerContact", "impactSpeed",
+            "maxOverlap", "skin", "onViolation"
+        }
+    );
+    dem::TimeStepRules& r = engine_.timeStep;
+    r.rayleighFraction = cd::getScalar
+    (
+        ts, "rayleighFraction", cd::openClosed(0, 1), defaultRayleighFraction
+    );
+    r.stepsPerContact = int
+    (
+        ts.found("stepsPerContact")
+      ? cd::getLabel(ts, "stepsPerContact", 1, maxStepsPerContact)
+      : defaultStepsPerContact
+    );
+    r.impactSpeed = cd::getScalar(ts, "impactSpeed", cd::nonNegative(), 0);
+    r.warnOnly =
+        cd::getChoice(ts, "onViolation", {"stop", "warn"}, "stop") == "warn";
+    engine_.maxOverlapRatio =
+        cd::getScalar(ts, "maxOverlap", cd::open(0, 1), defaultMaxOverlap);
+    engine_.skin = cd::getScalar(ts, "skin", cd::nonNegative(), 0);
+
+    if (ts.found("deltaT"))
+    {
+        ITstream& is = ts.lookup("deltaT");
+        const token t(is);
+        if (!(t.isWord() && t.wordToken() == "auto"))
+        {
+            dtRequested_ = cd::getScalar(ts, "deltaT", cd::positive());
+        }
+    }
+}
+
+
+void demSettings::readCoupling()
+{
+    if (!dict_.isDict("coupling"))
+    {
+        return;
+    }
+    const dictionary& c = dict_.subDict("coupling");
+    coupling& s = coupling_;
+    s.dict = c;
+    s.drag = c.getOrDefault<word>("drag", s.drag);
+    cd::checkKeywords
+    (
+        c,
+        {
+            "mode", "formulation", "particleCollisions", "drag",
+            "pressureGradientForce", "alphaMin", "interpolation",
+            "interpolationUpdate", "smoothingLength", s.drag + "Coeffs"
+        }
+    );
+    s.mode = cd::getEnum(c, "mode", couplingModeNames, s.mode);
+    s.formulation =
+        cd::getEnum(c, "formulation", couplingFormulationNames, s.formulation);
+    s.collisions = c.getOrDefault<bool>
+    (
+        "particleCollisions", s.mode == couplingMode::fourWay
+    );
+    s.pressureGradientForce =
+        c.getOrDefault<bool>("pressureGradientForce", true);
+    s.alphaMin = cd::getScalar(c, "alphaMin", cd::open(0, 1), defaultAlphaMin);
+    s.interpolation = cd::getEnum
+    (
+        c, "interpolation", interpolationSchemeNames, s.interpolation
+    );
+    s.interpolationUpdate = cd::getScalar
+    (
+        c, "interpolationUpdate", cd::nonNegative(), defaultInterpolationUpdate
+    );
+    s.smoothingLength =
+        cd::getScalar(c, "smoothingLength", cd::nonNegative(), 0);
+}
+
+
+void demSettings::readMaterials()
+{
+    const dictionary& pm = cd::subDict(dict_, "particleMaterials");
+    const dictionary& wm = cd::subDict(dict_, "wallMaterials");
+
+    auto material = [](const word& name, const dictionary& d)
+    {
+        dem::Material m;
+        m.name = name;
+        m.youngsModulus = cd::getScalar(d, "youngsModulus", cd::positive());
+        m.poissonRatio = cd::getScalar(d, "poissonRatio", cd::halfOpen(0, 0.5));
+        m.density = cd::getScalar(d, "density", cd::positive());
+        return m;
+    };
+    auto add = [&](const word& name, const dem::Material& m)
+    {
+        if (index_.count(name))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Material '" << name << "' is both a particle and a wall"
+                << " material in " << dict_.name() << nl
+                << "    give the wall material its own name"
+                << exit(FatalIOError);
+        }
+        index_[name] = label(materials_.size());
+        materials_.push_back(m);
+    };
+
+    for (const entry& e : pm)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(pm)
+                << "particleMaterials: '" << e.keyword()
+                << "' must be a dictionary (youngsModulus, poissonRatio, density)"
+                << exit(FatalIOError);
+        }
+        cd::checkKeywords
+        (
+            e.dict(), {"youngsModulus", "poissonRatio", "density"}
+        );
+        add(e.keyword(), material(e.keyword(), e.dict()));
+        particleMaterials_.append(e.keyword());
+    }
+    if (particleMaterials_.empty())
+    {
+        FatalIOErrorInFunction(pm)
+            << "particleMaterials is empty: define at least one material"
+            << exit(FatalIOError);
+    }
+    for (const entry& e : wm)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(wm)
+                << "wallMaterials: '" << e.keyword() << "' must be a dictionary"
+                << exit(FatalIOError);
+        }
+        const dictionary& d = e.dict();
+        cd::checkKeywords
+        (
+            d,
+            {
+                "youngsModulus", "poissonRatio", "density",
+                "plasticFlowPressure", "lambda"
+            }
+        );
+        add(e.keyword(), material(e.keyword(), d));
+        wallMaterials_.append(e.keyword());
+        if (!erosion_.any())
+        {
+            continue;   // the erosion properties are read where they are used
+        }
+        wallErosion_.push_back
+        (
+            ::erosion::WallMaterial
+            {
+                e.keyword(),
+                cd::getScalar(d, "plasticFlowPressure", cd::positive()),
+                cd::getScalar(d, "lambda", cd::nonNegative(), defaultLambda),
+                cd::getScalar(d, "density", cd::positive())
+            }
+        );
+    }
+}
+
+
+void demSettings::readErosion()
+{
+    if (!dict_.isDict("erosion"))
+    {
+        return;
+    }
+    const dictionary& ed = dict_.subDict("erosion");
+    cd::checkKeywords(ed, {"models", "rateWindowStart"});
+    const wordList names(ed.get<wordList>("models"));
+    for (const word& n : names)
+    {
+        if (n == "SIEM") erosion_.siem = true;
+        else if (n == "Finnie") erosion_.finnie = true;
+        else
+        {
+            FatalIOErrorInFunction(ed)
+                << "Unknown erosion model '" << n << "' in "
+                << ed.name() << nl << "    allowed: (SIEM Finnie)"
+                << exit(FatalIOError);
+        }
+    }
+    erosion_.rateWindowStart =
+        cd::getScalar(ed, "rateWindowStart", cd::nonNegative(), 0);
+}
+
+
+const dictionary* demSettings::pairDict(const word& a, const word& b) const
+{
+    const dictionary& interactions = dict_.subDict("interactions");
+    const word ab = a + "-" + b;
+    const word ba = b + "-" + a;
+    if (interactions.isDict(ab)) return &interactions.subDict(ab);
+    if (interactions.isDict(ba)) return &interactions.subDict(ba);
+    return nullptr;
+}
+
+
+dem::PairProperties demSettings::pairProperties(const dictionary& d)
+{
+    cd::checkKeywords
+    (
+        d,
+        {
+            "restitution", "friction", "rollingFriction", "contactModel",
+            "stiffness", "stiffnessRatio"
+        }
+    );
+    dem::PairProperties pp;
+    pp.restitution = cd::getScalar(d, "restitution", cd::openClosed(0, 1));
+    pp.friction = cd::getScalar(d, "friction", cd::nonNegative());
+    pp.rollingFriction =
+        cd::getScalar(d, "rollingFriction", cd::nonNegative(), 0);
+    pp.rolling =
+        pp.rollingFriction > 0
+      ? dem::RollingLaw::ConstantTorque : dem::RollingLaw::None;
+    const word law = cd::getChoice
+    (
+        d, "contactModel", {"HertzMindlin", "linear"}, "HertzMindlin"
+    );
+    if (law == "linear")
+    {
+        pp.normal = dem::NormalLaw::LinearSpringDashpot;
+        pp.linearStiffness = cd::getScalar(d, "stiffness", cd::positive());
+        pp.linearStiffnessRatio = cd::getScalar
+        (
+            d, "stiffnessRatio", cd::positive(), defaultLinearStiffnessRatio
+        );
+    }
+    return pp;
+}
+
+
+void demSettings::readPairs()
+{
+    const dictionary& interactions = cd::subDict(dict_, "interactions");
+    for (const entry& e : interactions)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(interactions)
+                << "interactions: '" << e.keyword()
+                << "' must be a dictionary named <material>-<material>"
+                << exit(FatalIOError);
+        }
+    }
+
+    // Particle-particle pairs: only with collisions (what is off costs nothing)
+    const label nP = particleMaterials_.size();
+    if (coupling_.collisions)
+    {
+        for (label a = 0; a < nP; ++a)
+        {
+            for (label b = a; b < nP; ++b)
+            {
+                const word& na = particleMaterials_[a];
+                const word& nb = particleMaterials_[b];
+                const dictionary* d = pairDict(na, nb);
+                if (!d)
+                {
+                    FatalIOErrorInFunction(interactions)
+                        << "Particle collisions are on, but the interactions"
+                        << " dictionary has no entry '" << na << "-" << nb
+                        << "'" << nl
+                        << "    add it, or set coupling { particleCollisions off; }"
+                        << exit(FatalIOError);
+                }
+                pairs_[{a, b}] = pairProperties(*d);
+            }
+        }
+    }
+
+    // Particle-wall pairs of every wall material that a walls entry names
+    const dictionary& walls = cd::subDict(dict_, "walls");
+    for (const entry& e : walls)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(walls)
+                << "walls: '" << e.keyword() << "' must be a dictionary"
+                << " { material <wallMaterial>; }" << exit(FatalIOError);
+        }
+        const dictionary& wd = e.dict();
+        cd::checkKeywords(wd, {"material", "velocity"});
+        const word matName = wd.get<word>("material");
+        const label wi = wallMaterials_.find(matName);
+        if (wi < 0)
+        {
+            FatalIOErrorInFunction(wd)
+                << "Wall material '" << matName << "' of walls entry '"
+                << e.keyword() << "' is not in wallMaterials ("
+                << flatOutput(wallMaterials_) << ")" << exit(FatalIOError);
+        }
+        const label wm = index_.at(matName);
+        for (label a = 0; a < nP; ++a)
+        {
+            if (pairs_.count({a, wm})) continue;
+            const dictionary* d = pairDict(particleMaterials_[a], matName);
+            if (!d)
+            {
+                FatalIOErrorInFunction(interactions)
+                    << "The interactions dictionary has no entry '"
+                    << particleMaterials_[a] << "-" << matName
+                    << "' (particles of '" << particleMaterials_[a]
+                    << "' against the walls '" << e.keyword() << "')"
+                    << exit(FatalIOError);
+            }
+            pairs_[{a, wm}] = pairProperties(*d);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+label demSettings::particleMaterial(const word& name) const
+{
+    return particleMaterials_.find(name);
+}
+
+
+scalar demSettings::friction(label pm, label wm) const
+{
+    return pairs_.at({pm, wm}).friction;
+}
+
+
+bool demSettings::wallOf(const polyPatch& pp, wall& w) const
+{
+    // Every wall patch is a DEM wall; so is a patch of another type that
+    // 'walls' names literally (a distributor plate: gas passes, particles do
+    // not)
+    const dictionary& walls = dict_.subDict("walls");
+    if
+    (
+        !isA<wallPolyPatch>(pp)
+     && !walls.found(pp.name(), keyType::LITERAL)
+    )
+    {
+        return false;
+    }
+    const entry* ePtr = walls.findEntry(pp.name(), keyType::REGEX);
+    if (!ePtr || !ePtr->isDict())
+    {
+        FatalIOErrorInFunction(walls)
+            << "Wall patch '" << pp.name() << "' has no entry in "
+            << walls.name() << nl
+            << "    add '" << pp.name() << " { material <wallMaterial>; }'"
+            << " (patch names and regular expressions are allowed)"
+            << exit(FatalIOError);
+    }
+    const dictionary& wd = ePtr->dict();
+    w.material = wd.get<word>("material");
+    w.engineMaterial = index_.at(w.material);
+    w.wallMaterial = wallMaterials_.find(w.material);
+    w.moves = wd.found("velocity");
+    w.velocity = w.moves ? wd.get<vector>("velocity") : vector(Zero);
+    return true;
+}
+
+
+void demSettings::setUp(dem::Engine& engine) const
+{
+    for (const dem::Material& m : materials_)
+    {
+        engine.addMaterial(m);
+    }
+    for (const auto& p : pairs_)
+    {
+        engine.setPairProperties
+        (
+            int(p.first.first), int(p.first.second), p.second
+        );
+    }
+}
+
+
+const dictionary& demSettings::injection() const
+{
+    return dict_.isDict("injection")
+      ? dict_.subDict("injection") : dictionary::null;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,279 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "fluidCoupling.H"
+#include "dem/Sphere.hpp"
+#include "fluidForces/DragLaws.hpp"
+
+using namespace Foam;
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+fluidCoupling::fluidCoupling
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& alphac,
+    const dimensionedVector& g,
+    scalar rhoF,
+    scalar muF,
+    const demSettings::coupling& settings
+)
+:
+    mesh_(U.mesh()),
+    U_(U),
+    p_(p),
+    alphac_(alphac),
+    g_(g.value()),
+    rhoF_(rhoF),
+    muF_(muF),
+    settings_(settings),
+    drag_(dragModel::New(settings.drag, settings.dict)),
+    Ksum_
+    (
+        IOobject("demKsum", U.mesh().time().timeName(), U.mesh()),
+        U.mesh(),
+        dimensionedScalar(dimless/dimTime, Zero)
+    ),
+    KU_
+    (
+        IOobject("demKU", U.mesh().time().timeName(), U.mesh()),
+        U.mesh(),
+        dimensionedVector(dimVelocity/dimTime, Zero)
+    ),
+    dragSum_(Zero),
+    nSubSteps_(0),
+    gasSource_(Zero),
+    particleDrag_(Zero)
+{}
+
+
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
+
+void fluidCoupling::smooth(scalarField& solid) const
+{
+    // Particles that are not small against the cells spread their volume
+    // over a length L: phi_s - div(L^2 grad(phi_s)) = phi (conservative:
+    // zero-gradient walls keep the total solid volume). The solver's
+    // settings: solvers/demSolidFractionSmooth in system/fvSolution
+    volScalarField phi
+    (
+        IOobject("demSolidFraction", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    phi.primitiveFieldRef() = solid;
+    phi.correctBoundaryConditions();
+    volScalarField phiS("demSolidFractionSmooth", phi);
+    fvScalarMatrix eq
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1.0), phiS)
+      - fvm::laplacian
+        (
+            dimensionedScalar("L2", dimArea, sqr(settings_.smoothingLength)),
+            phiS,
+            "laplacian(demSmoothing,demSolidFraction)"
+        )
+     ==
+        phi
+    );
+    eq.solve(mesh_.solverDict(phiS.name()));
+    solid = max(phiS.primitiveField(), scalar(0));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void fluidCoupling::beginStep()
+{
+    gradp_.reset(new volVectorField(fvc::grad(p_)));
+    KsumStep_.setSize(mesh_.nCells());
+    KUStep_.setSize(mesh_.nCells());
+    KsumStep_ = Zero;
+    KUStep_ = Zero;
+    dragSum_ = Zero;
+    nSubSteps_ = 0;
+}
+
+
+void fluidCoupling::forces
+(
+    dem::Engine& engine,
+    particleCells& cells,
+    const std::function<bool(std::size_t)>& frozen
+)
+{
+    const std::size_t n = engine.ownedCount();
+    const auto& x = engine.positions();
+    const auto& v = engine.velocities();
+    const auto& r = engine.radii();
+    std::vector<dem::Vec3>& F = engine.externalForces();
+    const bool coupled = settings_.coupled();
+    const bool modelB =
+        settings_.formulation == demSettings::couplingFormulation::B;
+    const volVectorField& gradp = gradp_();
+    const bool meanDiameter = dSauter_.size() > 0;
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const label c = cells.cell(i);
+        const point xi(x[i].x(), x[i].y(), x[i].z());
+        const vector& Uf = cells.gasVelocity(i, xi, frozen(i));
+        const vector vi(v[i].x(), v[i].y(), v[i].z());
+        const vector slip = Uf - vi;
+        const scalar d = 2*r[i];
+        const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
+        scalar K = drag_->K(in, meanDiameter ? dSauter_[c] : 0);
+        if (modelB)
+        {
+            // The drag law's force is that of model A: model B hands the
+            // particles (and the gas) drag/alpha_f, which carries the
+            // dynamic part of the pressure gradient (physics 4.1)
+            K /= alphac_[c];
+        }
+        vector Fi = K*slip;
+        dragSum_ += Fi;
+        if (settings_.pressureGradientForce)
+        {
+            const scalar mFluid = dem::Sphere::volume(r[i])*rhoF_;
+            // Model B: buoyancy from the hydrostatic pressure only (its
+            // reaction is the gas's full weight, g instead of alpha_f g);
+            // model A: -V_p rho_f grad(p), p kinematic (with gravity in p:
+            // buoyancy)
+            Fi -= mFluid*(modelB ? g_ : gradp[c]);
+        }
+        F[i] = dem::Vec3(Fi.x(), Fi.y(), Fi.z());
+
+        if (coupled)
+        {
+            // Gas source -sum K (U_p - v)/V, written as -Ksum U + KU so that
+            // it is exact at the frozen field and implicit in U
+            KsumStep_[c] += K;
+            KUStep_[c] += K*(U_[c] - Uf + vi);
+        }
+    }
+    ++nSubSteps_;
+}
+
+
+void fluidCoupling::endStep
+(
+    const dem::Engine& engine,
+    const particleCells& cells
+)
+{
+    const label nSub = max(nSubSteps_, label(1));
+    if (settings_.coupled())
+    {
+        const scalarField& V = mesh_.V().field();
+        const scalar w = 1.0/(nSub*rhoF_);
+        Ksum_.primitiveFieldRef() = KsumStep_*w/V;
+        KU_.primitiveFieldRef() = KUStep_*w/V;
+        Ksum_.correctBoundaryConditions();
+        KU_.correctBoundaryConditions();
+        updateVoidFraction(engine, cells);
+        updateMeanDiameter(engine, cells);
+
+        // Check of the exchange: the gas source at the frozen U of the step,
+        // integrated over the mesh, is minus the drag on the particles
+        // averaged over the sub-steps
+        gasSource_ = rhoF_*gSum
+        (
+            (KU_.primitiveField() - Ksum_.primitiveField()*U_.primitiveField())*V
+        );
+    }
+    particleDrag_ = returnReduce(dragSum_, sumOp<vector>())/scalar(nSub);
+    gradp_.clear();
+}
+
+
+void fluidCoupling::updateVoidFraction
+(
+    const dem::Engine& engine,
+    const particleCells& cells
+)
+{
+    scalarField solid(mesh_.nCells(), Zero);
+    const auto& r = engine.radii();
+    const std::size_t n = engine.ownedCount();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        solid[cells.cell(i)] += dem::Sphere::volume(r[i]);
+    }
+    solid /= mesh_.V().field();
+    if (settings_.smoothingLength > 0)
+    {
+        smooth(solid);
+    }
+
+    label nFloored = 0;
+    const scalar alphaMin = settings_.alphaMin;
+    scalarField& a = alphac_.primitiveFieldRef();
+    forAll(a, c)
+    {
+        a[c] = 1 - solid[c];
+        if (a[c] < alphaMin)
+        {
+            a[c] = alphaMin;
+            ++nFloored;
+        }
+    }
+    alphac_.correctBoundaryConditions();
+    reduce(nFloored, sumOp<label>());
+    if (nFloored)
+    {
+        WarningInFunction
+            << nFloored << " cells have a void fraction below alphaMin = "
+            << alphaMin << " (set to alphaMin). Cells much smaller than a few"
+            << " particle volumes make the void fraction unreliable: coarsen"
+            << " the mesh there, or lower coupling/alphaMin in"
+            << " constant/demProperties." << endl;
+    }
+}
+
+
+void fluidCoupling::updateMeanDiameter
+(
+    const dem::Engine& engine,
+    const particleCells& cells
+)
+{
+    // Like the void fraction, the mean is that of the particles present at
+    // the start of the CFD step; a cell without particles has none (0)
+    if (!drag_->needsMeanDiameter())
+    {
+        return;
+    }
+    std::vector<fluid::SauterMean> mean(mesh_.nCells());
+    const auto& r = engine.radii();
+    const std::size_t n = engine.ownedCount();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        mean[cells.cell(i)].add(2*r[i]);
+    }
+    dSauter_.setSize(mesh_.nCells());
+    forAll(dSauter_, c)
+    {
+        dSauter_[c] = mean[c].value();
+    }
+}
+
+
+tmp<fvVectorMatrix> fluidCoupling::SU(volVectorField& U) const
+{
+    tmp<fvVectorMatrix> tS(new fvVectorMatrix(U, dimVelocity*dimVolume/dimTime));
+    if (settings_.coupled())
+    {
+        fvVectorMatrix& S = tS.ref();
+        S -= fvm::Sp(Ksum_, U);
+        S += KU_;
+    }
+    return tS;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::fluidCoupling
+
+Description
+    What the gas and the particles exchange (doc/physics.md, section 4):
+      - the fluid force on every particle at every DEM sub-step: drag at the
+        interpolated gas velocity, with the pressure gradient force (model A)
+        or buoyancy (model B), handed to the engine as an external force,
+      - the gas's momentum source, averaged over the sub-steps of a CFD step
+        and semi-implicit in U (Ksum U - KU, Ksum implicit),
+      - the void fraction of every cell, binned or smoothed over a length,
+      - each cell's Sauter mean diameter (drag laws with a polydisperse
+        correction).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fluidCoupling_H
+#define fluidCoupling_H
+
+#include "fvCFD.H"
+
+#include "demSettings.H"
+#include "particleCells.H"
+#include "dragModel.H"
+#include "dem/Engine.hpp"
+
+namespace Foam
+{
+
+class fluidCoupling
+{
+    const fvMesh& mesh_;
+    const volVectorField& U_;
+    const volScalarField& p_;          //!< kinematic [m2/s2]
+    volScalarField& alphac_;
+    const vector g_;
+    const scalar rhoF_;                //!< carrier density [kg/m3]
+    const scalar muF_;                 //!< carrier dynamic viscosity [Pa s]
+    const demSettings::coupling& settings_;
+    autoPtr<dragModel> drag_;
+
+    //- Sum of drag coefficients per unit volume / rho_f [1/s] (implicit)
+    volScalarField Ksum_;
+    //- Explicit part of the drag source / rho_f [m/s2]
+    volVectorField KU_;
+    //- Sauter mean diameter of each cell's particles [m] (0: none); empty
+    //  with drag laws that do not need it
+    scalarField dSauter_;
+
+    // The CFD step under way
+
+        autoPtr<volVectorField> gradp_;
+        scalarField KsumStep_;
+        vectorField KUStep_;
+        vector dragSum_;
+        label nSubSteps_;
+
+    //- Integral of the gas momentum source over the mesh [N] (last step)
+    vector gasSource_;
+    //- Drag on all particles, averaged over the last step's sub-steps [N]
+    vector particleDrag_;
+
+    //- Solid volume fraction of each cell, smoothed over smoothingLength
+    void smooth(scalarField& solid) const;
+
+public:
+
+    fluidCoupling
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& alphac,
+        const dimensionedVector& g,
+        scalar rhoF,
+        scalar muF,
+        const demSettings::coupling& settings
+    );
+
+    const word& dragName() const { return drag_->type(); }
+
+    //- The gas velocity field
+    const volVectorField& U() const { return U_; }
+
+    //- Start a CFD step: the pressure gradient of the frozen gas, zero sums
+    void beginStep();
+
+    //- The fluid force on every owned particle (the engine's external
+    //  forces); adds the drag to the sums of the gas source.
+    //  frozen(i): particle i keeps the gas velocity last interpolated
+    void forces
+    (
+        dem::Engine& engine,
+        particleCells& cells,
+        const std::function<bool(std::size_t)>& frozen
+    );
+
+    //- End a CFD step: the averaged source, the void fraction and the mean
+    //  diameters of the particles now present
+    void endStep(const dem::Engine& engine, const particleCells& cells);
+
+    //- Void fraction from the particle volumes in each cell
+    void updateVoidFraction(const dem::Engine& engine, const particleCells& cells);
+
+    //- Sauter mean diameter of each cell's particles (when the drag law needs it)
+    void updateMeanDiameter(const dem::Engine& engine, const particleCells& cells);
+
+    //- The momentum source of the gas, semi-implicit in U (kinematic)
+    tmp<fvVectorMatrix> SU(volVectorField& U) const;
+
+    const volScalarField& Ksum() const { return Ksum_; }
+    const volVectorField& KU() const { return KU_; }
+    const vector& gasSource() const { return gasSource_; }
+    const vector& particleDrag() const { return particleDrag_; }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,208 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "particleCells.H"
+#include "tetIndices.H"
+
+using namespace Foam;
+
+namespace
+{
+
+//- A particle stays in its cell while it moves less than this fraction of
+//  the distance to the cell's nearest face plane (cells are near convex; the
+//  margin covers slightly warped faces)
+constexpr scalar safeFraction = 0.9;
+
+} // End anonymous namespace
+
+
+const point particleCells::nowhere(1e100, 1e100, 1e100);
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+particleCells::particleCells
+(
+    const fvMesh& mesh,
+    dem::Engine& engine,
+    const demSettings::coupling& settings
+)
+:
+    mesh_(mesh),
+    search_(mesh),
+    cellSize_(cbrt(mesh.V().field())),
+    interpolationUpdate_(settings.interpolationUpdate),
+    scheme_(settings.interpolation),
+    cell_(engine.addParticleArray<label>("cell", -1)),
+    xLocated_(engine.addParticleArray<point>("xLocated", nowhere)),
+    safe_(engine.addParticleArray<scalar>("safeDistance", 0)),
+    Uf_(engine.addParticleArray<vector>("Ugas", Zero)),
+    xInterp_(engine.addParticleArray<point>("xInterpolated", nowhere)),
+    tetFace_(engine.addParticleArray<label>("tetFace", -1)),
+    tetPt_(engine.addParticleArray<label>("tetPoint", -1)),
+    cellPoint_(nullptr)
+{}
+
+
+// * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
+
+scalar particleCells::safeDistance(const point& x, label celli) const
+{
+    scalar d = GREAT;
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    for (const label facei : mesh_.cells()[celli])
+    {
+        d = min(d, mag((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]));
+    }
+    return safeFraction*d;
+}
+
+
+vector particleCells::interpolateCellPoint
+(
+    const point& x,
+    label celli,
+    std::size_t i
+)
+{
+    // The tetrahedron that held the particle last time usually still holds
+    // it: its barycentric coordinates are cheap; the search over the cell's
+    // tetrahedra runs only when it does not
+    if (tetFace_[i] >= 0)
+    {
+        const tetIndices tet(celli, tetFace_[i], tetPt_[i]);
+        const barycentric b = tet.tet(mesh_).pointToBarycentric(x);
+        if (b[0] >= 0 && b[1] >= 0 && b[2] >= 0 && b[3] >= 0)
+        {
+            return cellPoint_->interpolate(b, tet);
+        }
+    }
+    label tetFacei = -1;
+    label tetPti = -1;
+    mesh_.findTetFacePt(celli, x, tetFacei, tetPti);
+    tetFace_[i] = tetFacei;
+    tetPt_[i] = tetPti;
+    if (tetFacei < 0)
+    {
+        return cellPoint_->interpolate(x, celli);   // outside every tet
+    }
+    const tetIndices tet(celli, tetFacei, tetPti);
+    return cellPoint_->interpolate(tet.tet(mesh_).pointToBarycentric(x), tet);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+label particleCells::locate(const point& x, label hint) const
+{
+    if (hint >= 0)
+    {
+        if (mesh_.pointInCell(x, hint, polyMesh::FACE_PLANES))
+        {
+            return hint;
+        }
+        for (const label c : mesh_.cellCells()[hint])
+        {
+            if (mesh_.pointInCell(x, c, polyMesh::FACE_PLANES))
+            {
+                return c;
+            }
+        }
+    }
+    // A search of the whole mesh (a walk from the hint can stop at a curved
+    // face)
+    return search_.findCell(x, -1);
+}
+
+
+void particleCells::place(std::size_t i, const point& x, label celli)
+{
+    cell_[i] = celli;
+    xLocated_[i] = x;
+    safe_[i] = safeDistance(x, celli);
+    xInterp_[i] = nowhere;
+    tetFace_[i] = -1;
+}
+
+
+void particleCells::relocate
+(
+    const dem::Engine& engine,
+    const std::function<bool(std::size_t)>& skip,
+    const std::function<bool(std::size_t, const point&)>& elsewhere,
+    std::vector<std::int32_t>& gone
+)
+{
+    const std::size_t n = engine.ownedCount();
+    const auto& x = engine.positions();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const point xi(x[i].x(), x[i].y(), x[i].z());
+        if (cell_[i] >= 0 && magSqr(xi - xLocated_[i]) < sqr(safe_[i]))
+        {
+            continue;   // still well inside the cell it was found in
+        }
+        if (skip(i))
+        {
+            continue;
+        }
+        const label c = locate(xi, cell_[i]);
+        if (c >= 0)
+        {
+            xLocated_[i] = xi;
+            safe_[i] = safeDistance(xi, c);
+        }
+        else if (elsewhere(i, xi))
+        {
+            continue;
+        }
+        else
+        {
+            gone.push_back(std::int32_t(i));
+        }
+        if (c != cell_[i])
+        {
+            xInterp_[i] = nowhere;   // new cell: interpolate afresh
+            tetFace_[i] = -1;
+        }
+        cell_[i] = c;
+    }
+}
+
+
+void particleCells::setGasVelocity(const volVectorField& U)
+{
+    UInterp_ = interpolation<vector>::New
+    (
+        demSettings::interpolationSchemeNames[scheme_], U
+    );
+    cellPoint_ =
+        dynamic_cast<const interpolationCellPoint<vector>*>(UInterp_.get());
+    xInterp_.fill(nowhere);
+}
+
+
+const vector& particleCells::gasVelocity
+(
+    std::size_t i,
+    const point& x,
+    bool frozen
+)
+{
+    const label c = cell_[i];
+    if (!frozen && magSqr(x - xInterp_[i]) > sqr(interpolationUpdate_*cellSize_[c]))
+    {
+        Uf_[i] = cellPoint_
+          ? interpolateCellPoint(x, c, i)
+          : UInterp_->interpolate(x, c);
+        xInterp_[i] = x;
+    }
+    return Uf_[i];
+}
+
+
+// ************************************************************************* //

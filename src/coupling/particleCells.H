@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::particleCells
+
+Description
+    Where the particles are in the mesh, and the gas velocity there.
+
+    Each owned particle of the engine carries (in arrays the engine owns and
+    keeps in its own order through sorting, insertion and removal):
+      - its cell, and where it was located with how far it may move from
+        there before it is located again (the distance to its cell's nearest
+        face plane),
+      - the gas velocity interpolated at it and where: the gas field is
+        frozen over the CFD step, so the velocity is interpolated again only
+        once the particle has moved by interpolationUpdate times its cell's
+        size,
+      - the tetrahedron of the cell's decomposition that held it last
+        (cellPoint interpolation starts there).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particleCells_H
+#define particleCells_H
+
+#include "fvMesh.H"
+#include "meshSearch.H"
+#include "interpolation.H"
+#include "interpolationCellPoint.H"
+
+#include "demSettings.H"
+#include "dem/Engine.hpp"
+
+#include <functional>
+
+namespace Foam
+{
+
+class particleCells
+{
+    const fvMesh& mesh_;
+    meshSearch search_;
+
+    //- Cube root of the cell volumes [m]
+    const scalarField cellSize_;
+    const scalar interpolationUpdate_;
+    const demSettings::interpolationScheme scheme_;
+
+    // Per particle (engine-owned)
+
+        dem::ParticleArray<label>& cell_;
+        dem::ParticleArray<point>& xLocated_;
+        dem::ParticleArray<scalar>& safe_;
+        dem::ParticleArray<vector>& Uf_;
+        dem::ParticleArray<point>& xInterp_;
+        dem::ParticleArray<label>& tetFace_;
+        dem::ParticleArray<label>& tetPt_;
+
+    //- Interpolation of the gas velocity of the current CFD step
+    autoPtr<interpolation<vector>> UInterp_;
+    const interpolationCellPoint<vector>* cellPoint_;
+
+    //- Distance from x within which a point stays in cell celli
+    scalar safeDistance(const point& x, label celli) const;
+
+    //- cellPoint interpolation of U at particle i in celli, starting from
+    //  the tetrahedron that held it last
+    vector interpolateCellPoint(const point& x, label celli, std::size_t i);
+
+public:
+
+    //- Where a particle whose position is still to be used was: far
+    //  enough for any distance test, small enough to square
+    static const point nowhere;
+
+    //- Register the per-particle arrays with the engine
+    particleCells
+    (
+        const fvMesh& mesh,
+        dem::Engine& engine,
+        const demSettings::coupling& settings
+    );
+
+    const meshSearch& search() const { return search_; }
+
+    label cell(std::size_t i) const { return cell_[i]; }
+    const dem::ParticleArray<label>& cells() const { return cell_; }
+
+    //- Locate x starting from cell hint; -1 when outside the mesh
+    label locate(const point& x, label hint) const;
+
+    //- Particle i is at x in celli (a new particle, or one placed anew)
+    void place(std::size_t i, const point& x, label celli);
+
+    //- Particle i is in celli (restart: located again from there)
+    void setCell(std::size_t i, label celli) { cell_[i] = celli; }
+
+    //- Locate the owned particles that moved far enough to have left their
+    //  cell. skip(i): leave particle i as it is; elsewhere(i, x): particle i
+    //  outside this mesh at x is held elsewhere (a neighbour's cell) and
+    //  keeps its last cell; the others outside are appended to gone.
+    void relocate
+    (
+        const dem::Engine& engine,
+        const std::function<bool(std::size_t)>& skip,
+        const std::function<bool(std::size_t, const point&)>& elsewhere,
+        std::vector<std::int32_t>& gone
+    );
+
+    //- The gas velocity of a new CFD step (every particle interpolates
+    //  afresh)
+    void setGasVelocity(const volVectorField& U);
+
+    //- The gas velocity at particle i at x; frozen: as last interpolated
+    const vector& gasVelocity(std::size_t i, const point& x, bool frozen);
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+
+Class
+    Foam::wallErosion
+
+Description
+    SIEM and Finnie erosion of the DEM walls (doc/physics.md, sections 2-3):
+    the accumulator that observes the engine's wall contacts, and the
+    erosion fields whose wall-patch values carry each face's erosion
+    (internal field zero), written at every write time. In a decomposed run
+    the erosion collected on the neighbours' faces held here goes to their
+    owners when the fields are filled.
+
+    Nothing of it exists when the case asks for no erosion model.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef wallErosion_H
+#define wallErosion_H
+
+#include "volFields.H"
+
+#include "demSettings.H"
+#include "demWalls.H"
+#include "erosion/ErosionAccumulator.hpp"
+
+#include <functional>
+#include <iosfwd>
+#include <memory>
+
+namespace Foam
+{
+
+class wallErosion
+{
+public:
+
+    //- One erosion field: its name, unit, and the values of engine patch wi
+    //  at time t (local faces, then the remote ones)
+    struct fieldSpec
+    {
+        word name;
+        dimensionSet dims;
+        //- A rate over the averaging window: zero until the window begins
+        bool rate;
+        std::function
+        <
+            std::vector<double>(const erosion::ErosionAccumulator&, int, scalar)
+        > values;
+    };
+
+    //- The fields, in the order they are written
+    static const std::vector<fieldSpec>& fieldSpecs();
+
+private:
+
+    const fvMesh& mesh_;
+    const demWalls& walls_;
+    std::unique_ptr<erosion::ErosionAccumulator> accumulator_;
+    scalar rateWindowStart_;
+    PtrList<volScalarField> fields_;
+
+public:
+
+    //- The accumulator (observing engine's wall contacts) and the fields,
+    //  when any erosion model is on
+    wallErosion
+    (
+        const fvMesh& mesh,
+        const demSettings& settings,
+        const demWalls& walls,
+        dem::Engine& engine
+    );
+
+    bool active() const { return bool(accumulator_); }
+
+    //- Sums of engine patch wi on this processor
+    erosion::PatchTotals totals(label wi) const;
+
+    //- Fill the fields' wall-patch values for time t (collective in a
+    //  decomposed run: halo non-null)
+    void updateFields(scalar t, const processorHalo* halo);
+
+    //- Restart state (nothing when inactive)
+    void writeState(std::ostream& os) const;
+    void readState(std::istream& is);
+};
+
+} // End namespace Foam
+
+#endif
