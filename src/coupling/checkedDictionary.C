@@ -120,12 +120,22 @@ word getChoice(const dictionary& dict, const word& key, const wordList& choices)
     const word w = dict.get<word>(key, keyType::LITERAL);
     if (!choices.found(w))
     {
-        FatalIOErrorInFunction(dict)
-            << "Unknown " << key << " '" << w << "' in " << dict.name()
-            << nl << "    allowed: " << flatOutput(choices) << nl
-            << exit(FatalIOError);
+        unknownWord(dict, key, w, choices);
     }
     return w;
+}
+
+
+void unknownWord
+(
+    const dictionary& dict, const word& key, const word& w,
+    const wordList& allowed
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "Unknown " << key << " '" << w << "' in " << dict.name()
+        << nl << "    allowed: " << flatOutput(allowed) << nl
+        << exit(FatalIOError);
 }
 
 

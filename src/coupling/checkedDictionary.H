@@ -69,6 +69,14 @@ word getChoice
     const word& deflt
 );
 
+//- Stop on a word w of keyword key that is not among allowed (a misspelt
+//  model name): names the file, the keyword, the word and the allowed words
+void unknownWord
+(
+    const dictionary& dict, const word& key, const word& w,
+    const wordList& allowed
+);
+
 //- A mandatory sub-dictionary (the error names it when it is missing)
 const dictionary& subDict(const dictionary& dict, const word& key);
 

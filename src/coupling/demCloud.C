@@ -142,7 +142,7 @@ demCloud::demCloud
     coupling_(couplingMode::fourWay),
     formulation_(couplingFormulation::A),
     collisions_(true),
-    drag_(fluid::DragModel::SchillerNaumann),
+    drag_(dragModel::New("SchillerNaumann", dictionary::null)),
     pressureGradientForce_(true),
     alphaMin_(0.3),
     interpScheme_("cellPoint"),
@@ -210,11 +210,16 @@ demCloud::demCloud
     if (dict_.isDict("coupling"))
     {
         const dictionary& c = dict_.subDict("coupling");
+        // The law first: a misspelt name is reported as such (not as an
+        // unknown <name>Coeffs keyword)
+        const word dragName = c.getOrDefault<word>("drag", "SchillerNaumann");
+        drag_ = dragModel::New(dragName, c);
         cd::checkKeywords
         (
             c,
             {
                 "mode", "formulation", "particleCollisions", "drag",
+                dragName + "Coeffs",
                 "pressureGradientForce", "alphaMin", "interpolation",
                 "interpolationUpdate", "smoothingLength"
             }
@@ -231,15 +236,6 @@ demCloud::demCloud
             cd::getChoice(c, "formulation", {"A", "B"}, "A") == "B"
           ? couplingFormulation::B
           : couplingFormulation::A;
-        drag_ = fluid::dragModelFromName
-        (
-            cd::getChoice
-            (
-                c, "drag",
-                {"SchillerNaumann", "DiFelice", "Gidaspow", "Beetstra"},
-                "SchillerNaumann"
-            )
-        );
         pressureGradientForce_ =
             c.getOrDefault<bool>("pressureGradientForce", true);
         alphaMin_ = cd::getScalar(c, "alphaMin", cd::open(0, 1), 0.3);
@@ -356,7 +352,7 @@ demCloud::demCloud
         << ", formulation "
         << (formulation_ == couplingFormulation::B ? "B" : "A")
         << ", particle collisions " << (collisions_ ? "on" : "off")
-        << ", drag " << fluid::dragModelName(drag_) << nl << endl;
+        << ", drag " << drag_->type() << nl << endl;
 }
 
 
@@ -1454,12 +1450,8 @@ void demCloud::fluidForces
         const vector slip = Uf - vi;
         const scalar d = 2*r[i];
         const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
-        // Beetstra: the size correction with the cell's Sauter mean diameter
-        // (exactly the monodisperse law where all particles are of one size)
-        scalar K =
-            dSauter_.size()
-          ? fluid::beetstraPolydisperseCoefficient(in, dSauter_[c])
-          : fluid::dragCoefficient(drag_, in);
+        // A law that needs it (Beetstra) gets the cell's Sauter mean diameter
+        scalar K = drag_->K(in, dSauter_.size() ? dSauter_[c] : 0);
         if (modelB)
         {
             // The drag law's force is that of model A: model B hands the
@@ -1603,10 +1595,11 @@ void demCloud::updateVoidFraction()
 
 void demCloud::updateMeanDiameter()
 {
-    // Only Beetstra's law has a polydisperse correction (physics 4.2); like
-    // the void fraction, the mean is that of the particles present at the
-    // start of the CFD step, and a cell without particles then has none (0)
-    if (drag_ != fluid::DragModel::Beetstra)
+    // Only a law that asks for it (Beetstra's polydisperse correction,
+    // physics 4.2) gets the mean; like the void fraction, the mean is that of
+    // the particles present at the start of the CFD step, and a cell without
+    // particles then has none (0)
+    if (!drag_->needsMeanDiameter())
     {
         return;
     }

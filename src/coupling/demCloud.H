@@ -50,6 +50,7 @@ Description
 #include "erosion/ErosionAccumulator.hpp"
 #include "fluidForces/DragLaws.hpp"
 
+#include "dragModel.H"
 #include "particleInjector.H"
 #include "processorHalo.H"
 
@@ -89,7 +90,7 @@ private:
         couplingMode coupling_;
         couplingFormulation formulation_;
         bool collisions_;
-        fluid::DragModel drag_;
+        autoPtr<dragModel> drag_;
         bool pressureGradientForce_;
         scalar alphaMin_;
         word interpScheme_;

@@ -1,0 +1,35 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "DiFelice.H"
+#include "checkedDictionary.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace dragModels
+{
+    defineTypeNameAndDebug(DiFelice, 0);
+    addToRunTimeSelectionTable(dragModel, DiFelice, dictionary);
+}
+}
+
+
+Foam::dragModels::DiFelice::DiFelice(const dictionary& coeffs)
+:
+    dragModel(coeffs)
+{
+    checkedDictionary::checkKeywords(coeffs, wordList());
+}
+
+
+Foam::scalar Foam::dragModels::DiFelice::K
+(
+    const fluid::DragInput& in,
+    scalar
+) const
+{
+    return fluid::dragCoefficient(fluid::DragModel::DiFelice, in);
+}

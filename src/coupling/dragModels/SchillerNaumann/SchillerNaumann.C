@@ -1,0 +1,35 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "SchillerNaumann.H"
+#include "checkedDictionary.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace dragModels
+{
+    defineTypeNameAndDebug(SchillerNaumann, 0);
+    addToRunTimeSelectionTable(dragModel, SchillerNaumann, dictionary);
+}
+}
+
+
+Foam::dragModels::SchillerNaumann::SchillerNaumann(const dictionary& coeffs)
+:
+    dragModel(coeffs)
+{
+    checkedDictionary::checkKeywords(coeffs, wordList());
+}
+
+
+Foam::scalar Foam::dragModels::SchillerNaumann::K
+(
+    const fluid::DragInput& in,
+    scalar
+) const
+{
+    return fluid::dragCoefficient(fluid::DragModel::SchillerNaumann, in);
+}

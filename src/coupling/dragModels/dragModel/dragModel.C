@@ -1,0 +1,36 @@
+/*---------------------------------------------------------------------------*\
+    demErosionFoam: CFD-DEM solver for wall erosion by solid particles.
+    License: GNU General Public License v3 or later (see COPYING).
+\*---------------------------------------------------------------------------*/
+
+#include "dragModel.H"
+#include "checkedDictionary.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dragModel, 0);
+    defineRunTimeSelectionTable(dragModel, dictionary);
+}
+
+
+Foam::dragModel::dragModel(const dictionary&)
+{}
+
+
+Foam::autoPtr<Foam::dragModel> Foam::dragModel::New
+(
+    const word& name,
+    const dictionary& couplingDict
+)
+{
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
+    if (!cstrIter.found())
+    {
+        checkedDictionary::unknownWord
+        (
+            couplingDict, "drag", name,
+            dictionaryConstructorTablePtr_->sortedToc()
+        );
+    }
+    return cstrIter()(couplingDict.subOrEmptyDict(name + "Coeffs"));
+}
