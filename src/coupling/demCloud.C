@@ -5,6 +5,7 @@
 
 #include "demCloud.H"
 #include "checkedDictionary.H"
+#include "contactModel.H"
 #include "wallPolyPatch.H"
 #include "interpolation.H"
 #include "mathematicalConstants.H"
@@ -434,14 +435,16 @@ void demCloud::createWalls()
     const label nP = particleMaterialNames_.size();
     auto pairProps = [&](const dictionary& d)
     {
-        cd::checkKeywords
+        const autoPtr<contactModel> law = contactModel::New
         (
-            d,
-            {
-                "restitution", "friction", "rollingFriction", "contactModel",
-                "stiffness", "stiffnessRatio"
-            }
+            d.getOrDefault<word>("contactModel", "HertzMindlin"), d
         );
+        wordList keys
+        (
+            {"restitution", "friction", "rollingFriction", "contactModel"}
+        );
+        keys.append(law->keywords());
+        cd::checkKeywords(d, keys);
         dem::PairProperties pp;
         pp.restitution = cd::getScalar(d, "restitution", cd::openClosed(0, 1));
         pp.friction = cd::getScalar(d, "friction", cd::nonNegative());
@@ -450,17 +453,7 @@ void demCloud::createWalls()
         pp.rolling =
             pp.rollingFriction > 0
           ? dem::RollingLaw::ConstantTorque : dem::RollingLaw::None;
-        const word law = cd::getChoice
-        (
-            d, "contactModel", {"HertzMindlin", "linear"}, "HertzMindlin"
-        );
-        if (law == "linear")
-        {
-            pp.normal = dem::NormalLaw::LinearSpringDashpot;
-            pp.linearStiffness = cd::getScalar(d, "stiffness", cd::positive());
-            pp.linearStiffnessRatio =
-                cd::getScalar(d, "stiffnessRatio", cd::positive(), 2.0/7.0);
-        }
+        law->set(pp);
         return pp;
     };
 
