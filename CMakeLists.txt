@@ -1,5 +1,6 @@
 # Plain C++17 part of the project: the DEM engine (src/dem), the erosion models
-# (src/erosion), their unit tests and their benchmarks. No OpenFOAM header here.
+# (src/erosion), the drag laws (src/fluidForces), the size distributions
+# (src/particleSizes), their unit tests and their benchmarks. No OpenFOAM header here.
 # Allwmake configures this into build/cmake and installs the static libraries into
 # platforms/lib, where the OpenFOAM side (wmake) links them.
 cmake_minimum_required(VERSION 3.16)
@@ -26,7 +27,7 @@ set(DEMERO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 
 enable_testing()
 
-foreach(dir src/dem src/erosion src/fluidForces tests/unit benchmarks/dem validation/impingement)
+foreach(dir src/dem src/erosion src/fluidForces src/particleSizes tests/unit benchmarks/dem validation/impingement)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
