@@ -9,6 +9,7 @@
 #include "FlatOutput.H"
 #include "Tuple2.H"
 #include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
 
 #include <istream>
 #include <ostream>
@@ -17,92 +18,15 @@
 using namespace Foam;
 namespace cd = Foam::checkedDictionary;
 
-// * * * * * * * * * * * * * * sizeDistribution  * * * * * * * * * * * * * * //
-
-sizeDistribution::sizeDistribution(const dictionary& dict)
-:
-    kind_(kind::fixed),
-    d_(0),
-    sigma_(0),
-    n_(1),
-    min_(0),
-    max_(0)
+namespace Foam
 {
-    const word type =
-        cd::getChoice(dict, "type", {"fixed", "normal", "RosinRammler"});
-
-    if (type == "fixed")
-    {
-        cd::checkKeywords(dict, {"type", "d"});
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        min_ = max_ = d_;
-        return;
-    }
-
-    if (type == "normal")
-    {
-        kind_ = kind::normal;
-        cd::checkKeywords
-        (
-            dict, {"type", "d", "standardDeviation", "minDiameter", "maxDiameter"}
-        );
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        sigma_ = cd::getScalar(dict, "standardDeviation", cd::nonNegative());
-    }
-    else
-    {
-        kind_ = kind::RosinRammler;
-        cd::checkKeywords(dict, {"type", "d", "n", "minDiameter", "maxDiameter"});
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        n_ = cd::getScalar(dict, "n", cd::positive());
-    }
-
-    min_ = cd::getScalar(dict, "minDiameter", cd::positive());
-    max_ = cd::getScalar(dict, "maxDiameter", cd::positive());
-    if (max_ < min_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxDiameter = " << max_ << " is below minDiameter = " << min_
-            << " in " << dict.name() << nl
-            << "    allowed: minDiameter <= maxDiameter" << nl
-            << exit(FatalIOError);
-    }
+    defineTypeNameAndDebug(particleInjector, 0);
+    defineRunTimeSelectionTable(particleInjector, dictionary);
+    defineTypeNameAndDebug(patchInjector, 0);
+    addToRunTimeSelectionTable(particleInjector, patchInjector, dictionary);
+    defineTypeNameAndDebug(positionsInjector, 0);
+    addToRunTimeSelectionTable(particleInjector, positionsInjector, dictionary);
 }
-
-
-scalar sizeDistribution::sample(std::mt19937_64& rng) const
-{
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    switch (kind_)
-    {
-        case kind::fixed:
-            return d_;
-
-        case kind::normal:
-        {
-            // Truncated normal by rejection (a handful of draws for any
-            // sensible window around the mean)
-            std::normal_distribution<double> nd(d_, sigma_);
-            for (int i = 0; i < 1000; ++i)
-            {
-                const scalar d = nd(rng);
-                if (d >= min_ && d <= max_) return d;
-            }
-            return min(max(d_, min_), max_);
-        }
-
-        case kind::RosinRammler:
-        {
-            // Inverse of the truncated CDF F(d) = 1 - exp(-(d/d0)^n)
-            const scalar Fmin = 1 - std::exp(-std::pow(min_/d_, n_));
-            const scalar Fmax = 1 - std::exp(-std::pow(max_/d_, n_));
-            const scalar F = Fmin + u01(rng)*(Fmax - Fmin);
-            return min(max(d_*std::pow(-std::log(1 - F), 1/n_), min_), max_);
-        }
-    }
-    return d_;
-}
-
 
 // * * * * * * * * * * * * * * particleInjector  * * * * * * * * * * * * * * //
 
@@ -133,18 +57,16 @@ autoPtr<particleInjector> particleInjector::New
     scalar density
 )
 {
-    const word type = cd::getChoice(dict, "type", {"patch", "positions"});
-    if (type == "patch")
+    const word type = dict.get<word>("type", keyType::LITERAL);
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
+    if (!cstrIter.found())
     {
-        return autoPtr<particleInjector>
+        cd::unknownWord
         (
-            new patchInjector(name, dict, mesh, material, density)
+            dict, "type", type, dictionaryConstructorTablePtr_->sortedToc()
         );
     }
-    return autoPtr<particleInjector>
-    (
-        new positionsInjector(name, dict, mesh, material, density)
-    );
+    return cstrIter()(name, dict, mesh, material, density);
 }
 
 
@@ -180,7 +102,7 @@ patchInjector::patchInjector
     massFlowRate_(0),
     start_(0),
     duration_(0),
-    sizes_(cd::subDict(dict, "sizeDistribution")),
+    sizes_(sizeDistribution::New(cd::subDict(dict, "sizeDistribution"))),
     fluidVelocity_(false),
     velocity_(Zero),
     carry_(0),
@@ -267,7 +189,7 @@ void patchInjector::inject
 
     for (;;)
     {
-        if (nextD_ < 0) nextD_ = sizes_.sample(rng_);
+        if (nextD_ < 0) nextD_ = sizes_->sample(rng_);
         const scalar m = density_*pi/6*pow3(nextD_);
         if (carry_ < 0.5*m) break;      // deliver when half a particle is owed
         const scalar d = nextD_;

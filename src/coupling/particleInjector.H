@@ -20,13 +20,16 @@ Description
             massFlowRate    0.002;     // [kg/s]
             start           0;         // [s]
             duration        1;         // [s]
-            sizeDistribution
+            sizeDistribution           // see sizeDistribution.H
             {
-                type        RosinRammler;   // fixed | normal | RosinRammler
-                d           225e-6;         // [m] (RosinRammler: size parameter)
-                n           3.5;            // RosinRammler spread
-                minDiameter 150e-6;
-                maxDiameter 300e-6;
+                type        RosinRammler;
+                RosinRammlerDistribution
+                {
+                    minValue    150e-6;
+                    maxValue    300e-6;
+                    d           75e-6;
+                    n           3.5;
+                }
             }
             velocity        fluid;     // the gas velocity at the patch, or
                                        // a vector: velocity (25 0 0);
@@ -44,12 +47,17 @@ Description
     In a decomposed run every processor injects the share of the mass flow
     rate that its part of the patch area carries.
 
+    The 'type' chooses the injector from a run-time selection table, so a
+    user library loaded with libs (...) in system/controlDict can add one.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef particleInjector_H
 #define particleInjector_H
 
 #include "fvCFD.H"
+#include "runTimeSelectionTables.H"
+#include "sizeDistribution.H"
 
 #include <functional>
 #include <iosfwd>
@@ -58,32 +66,6 @@ Description
 
 namespace Foam
 {
-
-//- Particle diameters drawn from a distribution
-class sizeDistribution
-{
-public:
-    enum class kind { fixed, normal, RosinRammler };
-
-private:
-    kind kind_;
-    scalar d_;        //!< fixed: the diameter; normal: the mean; RR: size parameter
-    scalar sigma_;    //!< normal: standard deviation
-    scalar n_;        //!< RosinRammler: spread parameter
-    scalar min_;
-    scalar max_;
-
-public:
-    explicit sizeDistribution(const dictionary& dict);
-
-    //- One diameter [m]
-    scalar sample(std::mt19937_64& rng) const;
-
-    //- Smallest and largest diameter that can be drawn [m]
-    scalar minDiameter() const { return kind_ == kind::fixed ? d_ : min_; }
-    scalar maxDiameter() const { return kind_ == kind::fixed ? d_ : max_; }
-};
-
 
 class particleInjector
 {
@@ -114,6 +96,24 @@ protected:
 
 public:
 
+    //- Runtime type information
+    TypeName("particleInjector");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        particleInjector,
+        dictionary,
+        (
+            const word& name,
+            const dictionary& dict,
+            const fvMesh& mesh,
+            label material,
+            scalar density
+        ),
+        (name, dict, mesh, material, density)
+    );
+
     particleInjector
     (
         const word& name,
@@ -125,7 +125,8 @@ public:
 
     virtual ~particleInjector() = default;
 
-    //- Select by the entry's 'type'
+    //- Select by the entry's 'type'; a misspelt type: FatalIOError naming
+    //  the file, the keyword 'type' and the available injectors
     static autoPtr<particleInjector> New
     (
         const word& name,
@@ -175,7 +176,7 @@ class patchInjector
     scalar massFlowRate_;    //!< of this processor's share of the patch
     scalar start_;
     scalar duration_;
-    sizeDistribution sizes_;
+    autoPtr<sizeDistribution> sizes_;
     bool fluidVelocity_;
     vector velocity_;
     //- Cumulative area of the local patch faces, for area-weighted sampling
@@ -191,6 +192,9 @@ class patchInjector
     void drawPoint(scalar d, point& x, label& celli, label& fi);
 
 public:
+
+    TypeName("patch");
+
     patchInjector
     (
         const word& name,
@@ -209,12 +213,12 @@ public:
 
     virtual scalar minDiameterToCome() const
     {
-        return massFlowRate_ > 0 ? sizes_.minDiameter() : 0;
+        return massFlowRate_ > 0 ? sizes_->minDiameter() : 0;
     }
 
-    virtual scalar maxDiameter() const { return sizes_.maxDiameter(); }
+    virtual scalar maxDiameter() const { return sizes_->maxDiameter(); }
 
-    virtual scalar minDiameter() const { return sizes_.minDiameter(); }
+    virtual scalar minDiameter() const { return sizes_->minDiameter(); }
 
     virtual void writeState(std::ostream& os) const;
     virtual void readState(std::istream& is);
@@ -234,6 +238,9 @@ class positionsInjector
     label firstId_;
 
 public:
+
+    TypeName("positions");
+
     positionsInjector
     (
         const word& name,
