@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "Beetstra.H"
-#include "checkedDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -21,7 +20,7 @@ Foam::dragModels::Beetstra::Beetstra(const dictionary& coeffs)
 :
     dragModel(coeffs)
 {
-    checkedDictionary::checkKeywords(coeffs, wordList());
+    checkNoCoefficients(coeffs, typeName);
 }
 
 

@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "DiFelice.H"
-#include "checkedDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -21,7 +20,7 @@ Foam::dragModels::DiFelice::DiFelice(const dictionary& coeffs)
 :
     dragModel(coeffs)
 {
-    checkedDictionary::checkKeywords(coeffs, wordList());
+    checkNoCoefficients(coeffs, typeName);
 }
 
 

@@ -17,6 +17,23 @@ Foam::dragModel::dragModel(const dictionary&)
 {}
 
 
+void Foam::dragModel::checkNoCoefficients
+(
+    const dictionary& coeffs,
+    const word& law
+)
+{
+    if (!coeffs.empty())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "The drag law " << law << " has no coefficients, but "
+            << coeffs.name() << " holds '" << coeffs.toc().first() << "'"
+            << nl << "    remove " << law << "Coeffs" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::autoPtr<Foam::dragModel> Foam::dragModel::New
 (
     const word& name,

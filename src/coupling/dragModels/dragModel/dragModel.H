@@ -44,6 +44,11 @@ namespace Foam
 
 class dragModel
 {
+protected:
+
+    //- For a law without coefficients: stop if its <name>Coeffs holds any
+    static void checkNoCoefficients(const dictionary& coeffs, const word& law);
+
 public:
 
     //- Runtime type information
