@@ -14,7 +14,7 @@ namespace
 {
 
 //- The first line of a state file (its format version)
-const std::string stateTag = "demCloud state 2";
+const std::string stateTag = "demCloud state 3";
 
 //- Digits of the book-keeping numbers (a double written and read back)
 constexpr int exactDigits = 17;

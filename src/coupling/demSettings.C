@@ -5,6 +5,8 @@
 
 #include "demSettings.H"
 #include "checkedDictionary.H"
+#include "contactModel.H"
+#include "dragModel.H"
 #include "wallPolyPatch.H"
 #include "FlatOutput.H"
 
@@ -22,7 +24,6 @@ constexpr scalar defaultMaxOverlap = 0.1;
 constexpr scalar defaultAlphaMin = 0.3;
 constexpr scalar defaultInterpolationUpdate = 0.05;
 constexpr scalar defaultLambda = 0.25;
-constexpr scalar defaultLinearStiffnessRatio = 2.0/7.0;
 
 } // End anonymous namespace
 
@@ -92,6 +93,9 @@ demSettings::demSettings(const fvMesh& mesh)
 void demSettings::readTimeStep()
 {
     engine_.particleCollisions = coupling_.collisions;
+    // The engine's messages name the keywords of this dictionary
+    engine_.names.maxOverlapRatio = "timeStep/maxOverlap";
+    engine_.names.warnOnly = "timeStep/onViolation warn";
     if (!dict_.isDict("timeStep"))
     {
         return;
@@ -145,6 +149,9 @@ void demSettings::readCoupling()
     coupling& s = coupling_;
     s.dict = c;
     s.drag = c.getOrDefault<word>("drag", s.drag);
+    // The law first: a misspelt name is reported as such, not as an unknown
+    // <name>Coeffs keyword
+    dragModel::checkName(s.drag, c);
     cd::checkKeywords
     (
         c,
@@ -303,14 +310,16 @@ const dictionary* demSettings::pairDict(const word& a, const word& b) const
 
 dem::PairProperties demSettings::pairProperties(const dictionary& d)
 {
-    cd::checkKeywords
+    const autoPtr<contactModel> law = contactModel::New
     (
-        d,
-        {
-            "restitution", "friction", "rollingFriction", "contactModel",
-            "stiffness", "stiffnessRatio"
-        }
+        d.getOrDefault<word>("contactModel", "HertzMindlin"), d
     );
+    wordList keys
+    (
+        {"restitution", "friction", "rollingFriction", "contactModel"}
+    );
+    keys.append(law->keywords());
+    cd::checkKeywords(d, keys);
     dem::PairProperties pp;
     pp.restitution = cd::getScalar(d, "restitution", cd::openClosed(0, 1));
     pp.friction = cd::getScalar(d, "friction", cd::nonNegative());
@@ -319,19 +328,7 @@ dem::PairProperties demSettings::pairProperties(const dictionary& d)
     pp.rolling =
         pp.rollingFriction > 0
       ? dem::RollingLaw::ConstantTorque : dem::RollingLaw::None;
-    const word law = cd::getChoice
-    (
-        d, "contactModel", {"HertzMindlin", "linear"}, "HertzMindlin"
-    );
-    if (law == "linear")
-    {
-        pp.normal = dem::NormalLaw::LinearSpringDashpot;
-        pp.linearStiffness = cd::getScalar(d, "stiffness", cd::positive());
-        pp.linearStiffnessRatio = cd::getScalar
-        (
-            d, "stiffnessRatio", cd::positive(), defaultLinearStiffnessRatio
-        );
-    }
+    law->set(pp);
     return pp;
 }
 

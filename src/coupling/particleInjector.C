@@ -9,6 +9,7 @@
 #include "FlatOutput.H"
 #include "Tuple2.H"
 #include "mathematicalConstants.H"
+#include "addToRunTimeSelectionTable.H"
 
 #include <istream>
 #include <ostream>
@@ -17,92 +18,26 @@
 using namespace Foam;
 namespace cd = Foam::checkedDictionary;
 
-// * * * * * * * * * * * * * * sizeDistribution  * * * * * * * * * * * * * * //
-
-sizeDistribution::sizeDistribution(const dictionary& dict)
-:
-    kind_(kind::fixed),
-    d_(0),
-    sigma_(0),
-    n_(1),
-    min_(0),
-    max_(0)
+namespace
 {
-    const word type =
-        cd::getChoice(dict, "type", {"fixed", "normal", "RosinRammler"});
 
-    if (type == "fixed")
-    {
-        cd::checkKeywords(dict, {"type", "d"});
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        min_ = max_ = d_;
-        return;
-    }
+//- Each processor's random sequence starts at seed + (a prime) x its rank
+constexpr unsigned processorSeedStride = 7919u;
 
-    if (type == "normal")
-    {
-        kind_ = kind::normal;
-        cd::checkKeywords
-        (
-            dict, {"type", "d", "standardDeviation", "minDiameter", "maxDiameter"}
-        );
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        sigma_ = cd::getScalar(dict, "standardDeviation", cd::nonNegative());
-    }
-    else
-    {
-        kind_ = kind::RosinRammler;
-        cd::checkKeywords(dict, {"type", "d", "n", "minDiameter", "maxDiameter"});
-        d_ = cd::getScalar(dict, "d", cd::positive());
-        n_ = cd::getScalar(dict, "n", cd::positive());
-    }
+//- Draws of a point on the patch before an injection waits for room
+constexpr int maxPlacementAttempts = 100;
 
-    min_ = cd::getScalar(dict, "minDiameter", cd::positive());
-    max_ = cd::getScalar(dict, "maxDiameter", cd::positive());
-    if (max_ < min_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "maxDiameter = " << max_ << " is below minDiameter = " << min_
-            << " in " << dict.name() << nl
-            << "    allowed: minDiameter <= maxDiameter" << nl
-            << exit(FatalIOError);
-    }
-}
+} // End anonymous namespace
 
-
-scalar sizeDistribution::sample(std::mt19937_64& rng) const
+namespace Foam
 {
-    std::uniform_real_distribution<double> u01(0.0, 1.0);
-    switch (kind_)
-    {
-        case kind::fixed:
-            return d_;
-
-        case kind::normal:
-        {
-            // Truncated normal by rejection (a handful of draws for any
-            // sensible window around the mean)
-            std::normal_distribution<double> nd(d_, sigma_);
-            for (int i = 0; i < 1000; ++i)
-            {
-                const scalar d = nd(rng);
-                if (d >= min_ && d <= max_) return d;
-            }
-            return min(max(d_, min_), max_);
-        }
-
-        case kind::RosinRammler:
-        {
-            // Inverse of the truncated CDF F(d) = 1 - exp(-(d/d0)^n)
-            const scalar Fmin = 1 - std::exp(-std::pow(min_/d_, n_));
-            const scalar Fmax = 1 - std::exp(-std::pow(max_/d_, n_));
-            const scalar F = Fmin + u01(rng)*(Fmax - Fmin);
-            return min(max(d_*std::pow(-std::log(1 - F), 1/n_), min_), max_);
-        }
-    }
-    return d_;
+    defineTypeNameAndDebug(particleInjector, 0);
+    defineRunTimeSelectionTable(particleInjector, dictionary);
+    defineTypeNameAndDebug(patchInjector, 0);
+    addToRunTimeSelectionTable(particleInjector, patchInjector, dictionary);
+    defineTypeNameAndDebug(positionsInjector, 0);
+    addToRunTimeSelectionTable(particleInjector, positionsInjector, dictionary);
 }
-
 
 // * * * * * * * * * * * * * * particleInjector  * * * * * * * * * * * * * * //
 
@@ -119,8 +54,7 @@ particleInjector::particleInjector
     mesh_(mesh),
     material_(material),
     density_(density),
-    rng_(seed + 7919u*unsigned(Pstream::myProcNo())),
-    massInjected_(0)
+    rng_(seed + processorSeedStride*unsigned(Pstream::myProcNo()))
 {}
 
 
@@ -133,30 +67,28 @@ autoPtr<particleInjector> particleInjector::New
     scalar density
 )
 {
-    const word type = cd::getChoice(dict, "type", {"patch", "positions"});
-    if (type == "patch")
+    const word type = dict.get<word>("type", keyType::LITERAL);
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(type);
+    if (!cstrIter.found())
     {
-        return autoPtr<particleInjector>
+        cd::unknownWord
         (
-            new patchInjector(name, dict, mesh, material, density)
+            dict, "type", type, dictionaryConstructorTablePtr_->sortedToc()
         );
     }
-    return autoPtr<particleInjector>
-    (
-        new positionsInjector(name, dict, mesh, material, density)
-    );
+    return cstrIter()(name, dict, mesh, material, density);
 }
 
 
 void particleInjector::writeState(std::ostream& os) const
 {
-    os << rng_ << ' ' << massInjected_;
+    os << rng_;
 }
 
 
 void particleInjector::readState(std::istream& is)
 {
-    is >> rng_ >> massInjected_;
+    is >> rng_;
 }
 
 
@@ -180,7 +112,7 @@ patchInjector::patchInjector
     massFlowRate_(0),
     start_(0),
     duration_(0),
-    sizes_(cd::subDict(dict, "sizeDistribution")),
+    sizes_(sizeDistribution::New(cd::subDict(dict, "sizeDistribution"))),
     fluidVelocity_(false),
     velocity_(Zero),
     carry_(0),
@@ -267,7 +199,7 @@ void patchInjector::inject
 
     for (;;)
     {
-        if (nextD_ < 0) nextD_ = sizes_.sample(rng_);
+        if (nextD_ < 0) nextD_ = sizes_->sample(rng_);
         const scalar m = density_*pi/6*pow3(nextD_);
         if (carry_ < 0.5*m) break;      // deliver when half a particle is owed
         const scalar d = nextD_;
@@ -277,7 +209,7 @@ void patchInjector::inject
         point x(Zero);
         label celli = -1;
         label fi = -1;
-        for (int attempt = 0; attempt < 100 && celli < 0; ++attempt)
+        for (int attempt = 0; attempt < maxPlacementAttempts && celli < 0; ++attempt)
         {
             drawPoint(d, x, celli, fi);
             if (celli >= 0 && !accept(x, d, celli)) celli = -1;
@@ -287,7 +219,6 @@ void patchInjector::inject
             break;    // no room now: the mass stays owed
         }
         carry_ -= m;
-        massInjected_ += m;
         nextD_ = -1;
         out.push_back({x, d, fluidVelocity_ ? Uw[fi] : velocity_, celli, -1});
     }
@@ -417,7 +348,6 @@ void positionsInjector::inject
     // Each processor takes the particles inside its part of the mesh; a
     // particle on a processor boundary goes to the lowest processor that
     // holds it (one exchange of the file's length, at the start only)
-    const scalar pi = constant::mathematical::pi;
     labelList cells(list_.size(), -1);
     labelList claim(list_.size(), labelMax);
     forAll(list_, i)
@@ -451,7 +381,6 @@ void positionsInjector::inject
                 << "    move it at least d/2 away from the walls"
                 << exit(FatalError);
         }
-        massInjected_ += density_*pi/6*pow3(d);
         out.push_back({x, d, velocity_, celli, firstId_ >= 0 ? firstId_ + i : -1});
     }
 }

@@ -355,17 +355,6 @@ void ErosionAccumulator::close(std::uint32_t slot)
     freeSlots_.push_back(slot);
 }
 
-bool ErosionAccumulator::closeContact(std::uint64_t contactId)
-{
-    const std::uint32_t slot = map_.find(contactId);
-    if (slot == ContactMap::npos)
-    {
-        return false;
-    }
-    close(slot);
-    return true;
-}
-
 void ErosionAccumulator::closeAll()
 {
     std::vector<std::uint32_t> live;

@@ -138,10 +138,6 @@ public:
         const std::uint64_t* ended, std::size_t nEnded
     ) override;
 
-    //- Close a live contact now (e.g. its particle was removed without separation).
-    //  Returns false if the id is not live.
-    bool closeContact(std::uint64_t contactId);
-
     //- Close every live contact (end of run).
     void closeAll();
 
