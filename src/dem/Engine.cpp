@@ -488,17 +488,12 @@ TimeStepLimit Engine::stableTimeStep() const
 }
 
 
-TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
+std::vector<double> Engine::smallestRadii(const std::vector<double>& minRadius, double& vMax) const
 {
-    const TimeStepRules& rules = settings_.timeStep;
-    const int nm = materials_.size();
-    TimeStepLimit lim;
-    lim.dt = std::numeric_limits<double>::infinity();
-    lim.reason = "no particle";
-
-    // Smallest radius of each particle material present.
-    std::vector<double> rMin(static_cast<std::size_t>(nm), std::numeric_limits<double>::infinity());
-    double vMax = 0;
+    // Smallest radius of each particle material present (or to be inserted).
+    std::vector<double> rMin(static_cast<std::size_t>(materials_.size()),
+        std::numeric_limits<double>::infinity());
+    vMax = 0;
     for (std::size_t i = 0; i < x_.size(); ++i)
     {
         rMin[mat_[i]] = std::min(rMin[mat_[i]], r_[i]);
@@ -508,6 +503,19 @@ TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
     {
         if (minRadius[m] > 0) rMin[m] = std::min(rMin[m], minRadius[m]);
     }
+    return rMin;
+}
+
+TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
+{
+    const TimeStepRules& rules = settings_.timeStep;
+    const int nm = materials_.size();
+    TimeStepLimit lim;
+    lim.dt = std::numeric_limits<double>::infinity();
+    lim.reason = "no particle";
+
+    double vMax = 0;
+    const std::vector<double> rMin = smallestRadii(minRadius, vMax);
     const double vImp = rules.impactSpeed > 0 ? rules.impactSpeed : 2*vMax;
     auto massOf = [&](int m) { return Sphere::mass(materials_[m].density, rMin[m]); };
     auto consider = [&](double dt, const std::string& why)
@@ -881,12 +889,18 @@ void Engine::pairForces(double dtHistory)
 
 void Engine::selectWallContacts(std::int32_t, std::vector<Candidate>& cands)
 {
-    // 1. Drop edge and vertex contacts that belong to the neighbourhood of a face
-    //    contact (the sphere touches that face; the edge/vertex is the same
-    //    surface): an edge with a face contact on an adjacent triangle, a smooth
-    //    edge with a face contact on a triangle sharing one of its vertices, a
-    //    vertex with a face contact on an incident triangle or an edge contact
-    //    on an incident edge.
+    dropNeighbourhoodContacts(cands);
+    mergeSmoothSurfaces(cands);
+}
+
+void Engine::dropNeighbourhoodContacts(std::vector<Candidate>& cands)
+{
+    // Drop edge and vertex contacts that belong to the neighbourhood of a face
+    // contact (the sphere touches that face; the edge/vertex is the same
+    // surface): an edge with a face contact on an adjacent triangle, a smooth
+    // edge with a face contact on a triangle sharing one of its vertices, a
+    // vertex with a face contact on an incident triangle or an edge contact
+    // on an incident edge.
     const auto& vid = walls_.vertexId;
     const auto& eid = walls_.edgeId;
     const auto& ev = walls_.edgeVertices;
@@ -949,9 +963,13 @@ void Engine::selectWallContacts(std::int32_t, std::vector<Candidate>& cands)
         }
         cands.resize(m);
     }
+}
 
-    // 2. One contact per smooth surface: of the candidates on connected
-    //    triangles with normals within the smooth angle, keep the closest.
+void Engine::mergeSmoothSurfaces(std::vector<Candidate>& cands) const
+{
+    // One contact per smooth surface: of the candidates on connected
+    // triangles with normals within the smooth angle, keep the closest.
+    const auto& vid = walls_.vertexId;
     if (cands.size() > 1)
     {
         std::sort(cands.begin(), cands.end(), [](const Candidate& p, const Candidate& q)
@@ -988,14 +1006,11 @@ void Engine::wallForces(double dtHistory, bool commitWalls)
         pendingEnded_.clear();
     }
 
-    const int nm = materials_.size();
-    const contact::PairCoefficients* tab = materials_.table();
-    const double maxOvl = settings_.maxOverlapRatio;
-    const double cosMatch = std::cos(contact::pi/4);
+    // Walk the wall list (sorted by particle) and the contacts of the previous
+    // step (sorted by particle) side by side.
     const std::size_t nOld = prevContacts_.size();
     std::size_t o = 0;
     std::vector<Candidate>& cands = candScratch_;
-
     std::size_t k = 0;
     const std::size_t nw = wallList_.size();
     while (k < nw)
@@ -1007,97 +1022,13 @@ void Engine::wallForces(double dtHistory, bool commitWalls)
         std::size_t oEnd = o;
         while (oEnd < nOld && prevContacts_[oEnd].particle == p) ++oEnd;
 
-        // Touching triangles.
-        const Vec3 xp = x_[p];
-        const double rp = r_[p];
-        cands.clear();
-        for (; k < kEnd; ++k)
-        {
-            const std::int32_t tri = wallList_[k].tri;
-            const double s = walls_.normal[tri].dot(xp - walls_.a[tri]);
-            if (std::abs(s) >= rp) continue;
-            const TrianglePoint cp = closestPointOnTriangle
-                (xp, walls_.a[tri], walls_.b[tri], walls_.c[tri], walls_.normal[tri]);
-            const Vec3 d = xp - cp.point;
-            const double d2 = d.squaredNorm();
-            if (d2 >= rp*rp) continue;
-            Candidate cd;
-            cd.tri = tri;
-            cd.region = cp.region;
-            cd.dist = std::sqrt(d2);
-            cd.point = cp.point;
-            cd.normal = cd.dist > 0 ? Vec3(d/cd.dist) : Vec3((s >= 0 ? 1.0 : -1.0)*walls_.normal[tri]);
-            cands.push_back(cd);
-        }
+        touchingTriangles(p, k, kEnd, cands);
+        k = kEnd;
         if (cands.size() > 1) selectWallContacts(p, cands);
-
-        // Match with the contacts of the previous step (same surface contact:
-        // normal within 45 degrees, contact point moved less than a radius).
         matchedScratch_.assign(oEnd - o, 0);
-        const Vec3 vp = v_[p], wp = w_[p];
-        const double mp = 1.0/invMass_[p];
         for (const Candidate& cd : cands)
         {
-            std::size_t best = oEnd;
-            double bestDot = cosMatch;
-            for (std::size_t q = o; q < oEnd; ++q)
-            {
-                if (matchedScratch_[q - o]) continue;
-                const double dd = prevContacts_[q].normal.dot(cd.normal);
-                if (dd > bestDot && (prevContacts_[q].point - cd.point).squaredNorm() < rp*rp)
-                {
-                    bestDot = dd;
-                    best = q;
-                }
-            }
-            WallContact wc;
-            Vec3 xi = Vec3::Zero();
-            if (best < oEnd)
-            {
-                matchedScratch_[best - o] = 1;
-                wc.contactId = prevContacts_[best].contactId;
-                xi = prevContactXi_[best];
-                wc.isNew = false;
-            }
-            else
-            {
-                wc.contactId = nextContactId_++;
-                wc.isNew = true;
-            }
-            const double delta = rp - cd.dist;
-            if (delta > maxOvl*rp) overlapTrouble(p, cd.tri, delta, true);
-            const std::int32_t patch = walls_.patchOf[cd.tri];
-            const WallPatch& wpatch = walls_.patches[patch];
-            const Vec3& n = cd.normal;
-            const double a = rp - 0.5*delta;
-            const Vec3 vrel = vp - a*wp.cross(n) - wpatch.velocity;
-            const contact::PairCoefficients& c =
-                tab[static_cast<std::size_t>(mat_[p])*nm + wpatch.material];
-            const contact::ContactForce cf =
-                contact::contactForce(c, delta, rp, mp, n, vrel, dtHistory, xi);
-            const Vec3 fn = cf.fn*n;
-            f_[p] += fn + cf.ft;
-            t_[p] += a*cf.ft.cross(n);
-            if (c.rolling == RollingLaw::ConstantTorque)
-            {
-                t_[p] += contact::rollingTorque(c.muR, rp, cf.fn, wp, dt_,
-                    Sphere::invInertia(invMass_[p], rp));
-            }
-
-            wc.particle = p;
-            wc.particleId = id_[p];
-            wc.patch = patch;
-            wc.face = walls_.faceOf[cd.tri];
-            wc.point = cd.point;
-            wc.normal = n;
-            wc.forceNormal = fn;
-            wc.forceTangential = cf.ft;
-            wc.relVelocity = vrel;
-            wc.overlap = delta;
-            wc.radius = rp;
-            wc.mass = mp;
-            contacts_.push_back(wc);
-            contactXi_.push_back(xi);
+            addWallContact(p, cd, matchPreviousContact(cd, r_[p], o, oEnd), oEnd, dtHistory);
         }
         for (std::size_t q = o; q < oEnd; ++q)
         {
@@ -1115,6 +1046,115 @@ void Engine::wallForces(double dtHistory, bool commitWalls)
         ended_.clear();
         nextContactId_ = idSnapshot;
     }
+}
+
+void Engine::touchingTriangles
+(
+    std::int32_t p, std::size_t k0, std::size_t k1, std::vector<Candidate>& cands
+) const
+{
+    const Vec3 xp = x_[p];
+    const double rp = r_[p];
+    cands.clear();
+    for (std::size_t k = k0; k < k1; ++k)
+    {
+        const std::int32_t tri = wallList_[k].tri;
+        const double s = walls_.normal[tri].dot(xp - walls_.a[tri]);
+        if (std::abs(s) >= rp) continue;
+        const TrianglePoint cp = closestPointOnTriangle
+            (xp, walls_.a[tri], walls_.b[tri], walls_.c[tri], walls_.normal[tri]);
+        const Vec3 d = xp - cp.point;
+        const double d2 = d.squaredNorm();
+        if (d2 >= rp*rp) continue;
+        Candidate cd;
+        cd.tri = tri;
+        cd.region = cp.region;
+        cd.dist = std::sqrt(d2);
+        cd.point = cp.point;
+        cd.normal = cd.dist > 0 ? Vec3(d/cd.dist) : Vec3((s >= 0 ? 1.0 : -1.0)*walls_.normal[tri]);
+        cands.push_back(cd);
+    }
+}
+
+std::size_t Engine::matchPreviousContact
+(
+    const Candidate& cd, double rp, std::size_t q0, std::size_t q1
+)
+{
+    // The same surface contact: normal within 45 degrees, contact point moved
+    // less than a radius.
+    const double cosMatch = std::cos(contact::pi/4);
+    std::size_t best = q1;
+    double bestDot = cosMatch;
+    for (std::size_t q = q0; q < q1; ++q)
+    {
+        if (matchedScratch_[q - q0]) continue;
+        const double dd = prevContacts_[q].normal.dot(cd.normal);
+        if (dd > bestDot && (prevContacts_[q].point - cd.point).squaredNorm() < rp*rp)
+        {
+            bestDot = dd;
+            best = q;
+        }
+    }
+    if (best < q1) matchedScratch_[best - q0] = 1;
+    return best;
+}
+
+void Engine::addWallContact
+(
+    std::int32_t p, const Candidate& cd, std::size_t prev, std::size_t noPrev, double dtHistory
+)
+{
+    WallContact wc;
+    Vec3 xi = Vec3::Zero();
+    if (prev < noPrev)
+    {
+        wc.contactId = prevContacts_[prev].contactId;
+        xi = prevContactXi_[prev];
+        wc.isNew = false;
+    }
+    else
+    {
+        wc.contactId = nextContactId_++;
+        wc.isNew = true;
+    }
+    const double rp = r_[p];
+    const double delta = rp - cd.dist;
+    if (delta > settings_.maxOverlapRatio*rp) overlapTrouble(p, cd.tri, delta, true);
+    const Vec3 vp = v_[p], wp = w_[p];
+    const double mp = 1.0/invMass_[p];
+    const std::int32_t patch = walls_.patchOf[cd.tri];
+    const WallPatch& wpatch = walls_.patches[patch];
+    const Vec3& n = cd.normal;
+    const double a = rp - 0.5*delta;
+    const Vec3 vrel = vp - a*wp.cross(n) - wpatch.velocity;
+    const contact::PairCoefficients& c = materials_.table()
+        [static_cast<std::size_t>(mat_[p])*materials_.size() + wpatch.material];
+    const contact::ContactForce cf =
+        contact::contactForce(c, delta, rp, mp, n, vrel, dtHistory, xi);
+    const Vec3 fn = cf.fn*n;
+    f_[p] += fn + cf.ft;
+    t_[p] += a*cf.ft.cross(n);
+    if (c.rolling == RollingLaw::ConstantTorque)
+    {
+        t_[p] += contact::rollingTorque(c.muR, rp, cf.fn, wp, dt_,
+            Sphere::invInertia(invMass_[p], rp));
+    }
+
+    wc.particle = p;
+    wc.particleId = id_[p];
+    wc.patch = patch;
+    wc.face = walls_.faceOf[cd.tri];
+    wc.point = cd.point;
+    wc.normal = n;
+    wc.forceNormal = fn;
+    wc.forceTangential = cf.ft;
+    wc.relVelocity = vrel;
+    wc.overlap = delta;
+    wc.radius = rp;
+    wc.mass = mp;
+    contacts_.push_back(wc);
+    contactXi_.push_back(xi);
 }
 
 void Engine::notifyObservers()
@@ -1219,26 +1259,7 @@ void Engine::rebuild()
         walls_.finalize(settings_.wallSmoothAngleDeg*contact::pi/180);
         wallDispAtBuild_.assign(walls_.nPatches(), Vec3::Zero());
     }
-
-    // Grid over the particles' bounding box, cells >= the largest cut-off.
-    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-    double rMax = 0, rMin = std::numeric_limits<double>::infinity();
-    if (np > 0)
-    {
-        lo = hi = x_[0];
-        for (std::size_t i = 0; i < np; ++i)
-        {
-            if (!x_[i].allFinite()) numericalTrouble(i);
-            lo = lo.cwiseMin(x_[i]);
-            hi = hi.cwiseMax(x_[i]);
-            rMax = std::max(rMax, r_[i]);
-            rMin = std::min(rMin, r_[i]);
-        }
-    }
-    if (skin_ <= 0) skin_ = settings_.skin > 0 ? settings_.skin : (np > 0 ? 0.5*rMin : 0.0);
-    const CellGrid grid = CellGrid::covering(lo, hi, std::max(2*rMax + skin_, 1e-300),
-        std::max(8.0*static_cast<double>(np), 4096.0));
-    const std::array<int, 3>& n = grid.n;
+    const CellGrid grid = buildGrid();
 
     if (x_.capacity() > np + np/4 + 64)
         forEachParticleArray(*this, [](auto&& a) { a.shrinkToFit(); });
@@ -1260,8 +1281,52 @@ void Engine::rebuild()
         for (std::size_t i = 0; i < np; ++i) order[fill[cellOf[i]]++] = static_cast<std::int32_t>(i);
     }
 
+    buildPairList(grid, cellOf, cellStart, order);
+    // The list was filled in cell order; store it in particle order.
+    if (!sorted) storePairListByParticle(order);
+    if (nb_.capacity() > nb_.size() + nb_.size()/4 + 1024) nb_.shrink_to_fit();
+    storeBuildPositions(grid.origin);
+    restoreHistories();
+
+    buildWallList(grid, cellStart);
+    for (std::size_t p = 0; p < walls_.nPatches(); ++p) wallDispAtBuild_[p] = walls_.patches[p].displacement;
+    listValid_ = true;
+    ++builds_;
+}
+
+CellGrid Engine::buildGrid()
+{
+    // Grid over the particles' bounding box, cells >= the largest cut-off.
+    const std::size_t np = x_.size();
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    double rMax = 0, rMin = std::numeric_limits<double>::infinity();
+    if (np > 0)
+    {
+        lo = hi = x_[0];
+        for (std::size_t i = 0; i < np; ++i)
+        {
+            if (!x_[i].allFinite()) numericalTrouble(i);
+            lo = lo.cwiseMin(x_[i]);
+            hi = hi.cwiseMax(x_[i]);
+            rMax = std::max(rMax, r_[i]);
+            rMin = std::min(rMin, r_[i]);
+        }
+    }
+    if (skin_ <= 0) skin_ = settings_.skin > 0 ? settings_.skin : (np > 0 ? 0.5*rMin : 0.0);
+    return CellGrid::covering(lo, hi, std::max(2*rMax + skin_, 1e-300),
+        std::max(8.0*static_cast<double>(np), 4096.0));
+}
+
+void Engine::buildPairList
+(
+    const CellGrid& grid, const std::vector<std::int32_t>& cellOf,
+    const std::vector<std::int32_t>& cellStart, const std::vector<std::int32_t>& order
+)
+{
     // Half neighbour list: pair (i, j) stored once, under the particle that
     // comes first in cell order (j later in the same cell or in a later cell).
+    const std::size_t np = x_.size();
+    const std::array<int, 3>& n = grid.n;
     const std::size_t expect = nb_.capacity();
     nb_.clear();
     nb_.reserve(std::max(expect, np));
@@ -1312,27 +1377,31 @@ void Engine::rebuild()
                 " of the particles is too large for the cell lists");
         nbCount_[i] = static_cast<std::uint16_t>(count);
     }
-    if (!sorted)
-    {
-        // The list was filled in cell order; store it in particle order.
-        std::vector<std::size_t> offsetInCellOrder(np);
-        std::size_t k = 0;
-        for (std::size_t oi = 0; oi < np; ++oi)
-        {
-            offsetInCellOrder[order[oi]] = k;
-            k += nbCount_[order[oi]];
-        }
-        std::vector<Neighbour> byParticle;
-        byParticle.reserve(nb_.size());
-        for (std::size_t i = 0; i < np; ++i)
-        {
-            for (std::size_t m = 0; m < nbCount_[i]; ++m) byParticle.push_back(nb_[offsetInCellOrder[i] + m]);
-        }
-        nb_.swap(byParticle);
-    }
-    if (nb_.capacity() > nb_.size() + nb_.size()/4 + 1024) nb_.shrink_to_fit();
+}
 
+void Engine::storePairListByParticle(const std::vector<std::int32_t>& order)
+{
+    const std::size_t np = x_.size();
+    std::vector<std::size_t> offsetInCellOrder(np);
+    std::size_t k = 0;
+    for (std::size_t oi = 0; oi < np; ++oi)
+    {
+        offsetInCellOrder[order[oi]] = k;
+        k += nbCount_[order[oi]];
+    }
+    std::vector<Neighbour> byParticle;
+    byParticle.reserve(nb_.size());
+    for (std::size_t i = 0; i < np; ++i)
+    {
+        for (std::size_t m = 0; m < nbCount_[i]; ++m) byParticle.push_back(nb_[offsetInCellOrder[i] + m]);
+    }
+    nb_.swap(byParticle);
+}
+
+void Engine::storeBuildPositions(const Vec3& lo)
+{
     // Positions at build, relative to the grid origin (float; see buildTolerance_).
+    const std::size_t np = x_.size();
     buildOrigin_ = lo;
     xBuild_.resize(np);
     double extent = 0;
@@ -1344,7 +1413,12 @@ void Engine::rebuild()
     }
     buildTolerance_ = 4*FLT_EPSILON*extent;
     maxDisp2_ = 0;
+}
 
+void Engine::restoreHistories()
+{
+    const std::size_t np = x_.size();
+    const std::int32_t firstGhost = static_cast<std::int32_t>(nOwned_);
     // Histories kept by id (ghosts, moved particles) for the pairs present.
     if (!pendingById_.empty())
     {
@@ -1388,11 +1462,6 @@ void Engine::rebuild()
         }
         pending_.clear();
     }
-
-    buildWallList(grid, cellStart);
-    for (std::size_t p = 0; p < walls_.nPatches(); ++p) wallDispAtBuild_[p] = walls_.patches[p].displacement;
-    listValid_ = true;
-    ++builds_;
 }
 
 void Engine::buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart)

@@ -325,13 +325,28 @@ private:
 
     void ensureReady();
     void checkTimeStep();
+    //- Smallest radius per material of the particles and of minRadius; vMax: the largest speed.
+    std::vector<double> smallestRadii(const std::vector<double>& minRadius, double& vMax) const;
     enum class Stage { KickDrift, Kick, KickKickDrift };
     template<Stage S> void integrate();
     void computeForces(double dtHistory, bool commitWalls);
     void pairForces(double dtHistory);
     void wallForces(double dtHistory, bool commitWalls);
+    void touchingTriangles(std::int32_t p, std::size_t k0, std::size_t k1,
+                           std::vector<Candidate>& cands) const;
     void selectWallContacts(std::int32_t i, std::vector<Candidate>& cands);
+    void dropNeighbourhoodContacts(std::vector<Candidate>& cands);
+    void mergeSmoothSurfaces(std::vector<Candidate>& cands) const;
+    std::size_t matchPreviousContact(const Candidate& cd, double rp, std::size_t q0, std::size_t q1);
+    void addWallContact(std::int32_t p, const Candidate& cd, std::size_t prev, std::size_t noPrev,
+                        double dtHistory);
     void rebuild();
+    CellGrid buildGrid();
+    void buildPairList(const CellGrid& grid, const std::vector<std::int32_t>& cellOf,
+                       const std::vector<std::int32_t>& cellStart, const std::vector<std::int32_t>& order);
+    void storePairListByParticle(const std::vector<std::int32_t>& order);
+    void storeBuildPositions(const Vec3& lo);
+    void restoreHistories();
     void extractHistories();
     void sortParticles(const CellGrid& grid);
     void buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart);
