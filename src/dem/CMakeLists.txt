@@ -3,6 +3,9 @@ add_library(demEngine STATIC
   Materials.cpp
   WallMesh.cpp
   Engine.cpp
+  EngineParticles.cpp
+  EngineNeighbours.cpp
+  EngineForces.cpp
   Restart.cpp
 )
 target_include_directories(demEngine PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,400 @@
+// dem::Engine, forces: particle-particle contacts (half list, per-pair law
+// table), particle-wall contacts (touching triangles, one contact per smooth
+// surface, matched with the previous step's contacts) and their records.
+#include "dem/EngineInternal.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+namespace {
+
+using detail::fail;
+
+bool contains3(const std::array<std::int32_t, 3>& a, std::int32_t v)
+{
+    return a[0] == v || a[1] == v || a[2] == v;
+}
+
+bool shareVertex(const std::array<std::int32_t, 3>& a, const std::array<std::int32_t, 3>& b)
+{
+    return contains3(b, a[0]) || contains3(b, a[1]) || contains3(b, a[2]);
+}
+
+} // namespace
+
+// =================================================================== forces
+
+void Engine::computeForces(double dtHistory, bool commitWalls)
+{
+    if (!forcesZeroed_)
+    {
+        std::fill(f_.begin(), f_.end(), Vec3::Zero());
+        std::fill(t_.begin(), t_.end(), Vec3::Zero());
+    }
+    else if (nOwned_ < x_.size())
+    {
+        // The fused pass zeroes the owned particles only
+        std::fill(f_.begin() + nOwned_, f_.end(), Vec3::Zero());
+        std::fill(t_.begin() + nOwned_, t_.end(), Vec3::Zero());
+    }
+    forcesZeroed_ = false;
+    pairForces(dtHistory);
+    wallForces(dtHistory, commitWalls);
+}
+
+void Engine::pairForces(double dtHistory)
+{
+    const std::size_t n = x_.size();
+    const int nm = materials_.size();
+    const contact::PairCoefficients* __restrict tab = materials_.table();
+    const Vec3* __restrict x = x_.data();
+    const Vec3* __restrict v = v_.data();
+    const Vec3* __restrict w = w_.data();
+    Vec3* __restrict f = f_.data();
+    Vec3* __restrict t = t_.data();
+    const double* __restrict r = r_.data();
+    const double* __restrict im = invMass_.data();
+    const std::uint16_t* __restrict mat = mat_.data();
+    const std::uint16_t* __restrict cnt = nbCount_.data();
+    Neighbour* __restrict nb = nb_.data();
+    const double maxOvl = settings_.maxOverlapRatio;
+    const double dt = dt_;
+
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const std::size_t end = k + cnt[i];
+        if (k == end) continue;
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = r[i], imi = im[i];
+        const contact::PairCoefficients* rowTab = tab + static_cast<std::size_t>(mat[i])*nm;
+        Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+        for (; k < end; ++k)
+        {
+            Neighbour& e = nb[k];
+            const std::int32_t j = e.j;
+            const Vec3 d = xi - x[j];
+            const double sumR = ri + r[j];
+            const double dist2 = d.squaredNorm();
+            if (dist2 >= sumR*sumR)
+            {
+                // Not touching: the contact (if any) has ended, forget its history.
+                if (e.xi[0] != 0.0f || e.xi[1] != 0.0f || e.xi[2] != 0.0f)
+                    e.xi[0] = e.xi[1] = e.xi[2] = 0.0f;
+                continue;
+            }
+            const double rj = r[j];
+            // 1/dist, R* = ri rj/sumR and m* = 1/(1/mi + 1/mj) from one
+            // division, which runs in parallel with the square root.
+            const double imSum = imi + im[j];
+            const double inv = 1.0/(dist2*sumR*imSum);
+            const double dist = std::sqrt(dist2);
+            const double delta = sumR - dist;
+            if (delta > maxOvl*std::min(ri, rj) || !(dist2 > 0))
+                overlapTrouble(static_cast<std::int32_t>(i), j, delta, false);
+            const Vec3 nrm = d*(dist*inv*sumR*imSum);
+            const double rStar = ri*rj*(inv*dist2*imSum);
+            const double mStar = inv*dist2*sumR;
+            const double ai = ri - 0.5*delta, aj = rj - 0.5*delta;
+            const Vec3 vrel = vi - v[j] - (ai*wi + aj*w[j]).cross(nrm);
+            const contact::PairCoefficients& c = rowTab[mat[j]];
+            Vec3 hist(e.xi[0], e.xi[1], e.xi[2]);
+            const contact::ContactForce cf =
+                contact::contactForce(c, delta, rStar, mStar, nrm, vrel, dtHistory, hist);
+            e.xi[0] = static_cast<float>(hist.x());
+            e.xi[1] = static_cast<float>(hist.y());
+            e.xi[2] = static_cast<float>(hist.z());
+
+            const Vec3 F = cf.fn*nrm + cf.ft;
+            fi += F;
+            f[j] -= F;
+            const Vec3 tc = cf.ft.cross(nrm);   // = -n x F_t
+            ti += ai*tc;
+            t[j] += aj*tc;
+            if (c.rolling == RollingLaw::ConstantTorque)
+            {
+                const double invIi = Sphere::invInertia(imi, ri), invIj = Sphere::invInertia(im[j], rj);
+                const Vec3 M = contact::rollingTorque
+                    (c.muR, rStar, cf.fn, wi - w[j], dt, invIi + invIj);
+                ti += M;
+                t[j] -= M;
+            }
+        }
+        f[i] += fi;
+        t[i] += ti;
+    }
+}
+
+void Engine::selectWallContacts(std::int32_t, std::vector<Candidate>& cands)
+{
+    dropNeighbourhoodContacts(cands);
+    mergeSmoothSurfaces(cands);
+}
+
+void Engine::dropNeighbourhoodContacts(std::vector<Candidate>& cands)
+{
+    // Drop edge and vertex contacts that belong to the neighbourhood of a face
+    // contact (the sphere touches that face; the edge/vertex is the same
+    // surface): an edge with a face contact on an adjacent triangle, a smooth
+    // edge with a face contact on a triangle sharing one of its vertices, a
+    // vertex with a face contact on an incident triangle or an edge contact
+    // on an incident edge.
+    const auto& vid = walls_.vertexId;
+    const auto& eid = walls_.edgeId;
+    const auto& ev = walls_.edgeVertices;
+    const auto& smooth = walls_.edgeSmooth;
+    const std::size_t nc = cands.size();
+    if (nc > 1)
+    {
+        std::vector<char>& keep = keepScratch_;
+        keep.assign(nc, 1);
+        for (std::size_t k = 0; k < nc; ++k)
+        {
+            const Candidate& ck = cands[k];
+            if (ck.region == TrianglePoint::Face) continue;
+            if (ck.region <= TrianglePoint::EdgeCA)
+            {
+                const std::int32_t e = eid[ck.tri][ck.region - 1];
+                const std::int32_t v0 = ev[e][0], v1 = ev[e][1];
+                for (std::size_t m = 0; m < nc && keep[k]; ++m)
+                {
+                    if (cands[m].region != TrianglePoint::Face) continue;
+                    const auto& tv = vid[cands[m].tri];
+                    const bool h0 = contains3(tv, v0), h1 = contains3(tv, v1);
+                    if ((h0 && h1) || (smooth[e] && (h0 || h1))) keep[k] = 0;
+                }
+                // The same edge seen from its other triangle.
+                for (std::size_t m = 0; m < k && keep[k]; ++m)
+                {
+                    if (keep[m] && cands[m].region >= TrianglePoint::EdgeAB
+                     && cands[m].region <= TrianglePoint::EdgeCA
+                     && eid[cands[m].tri][cands[m].region - 1] == e) keep[k] = 0;
+                }
+            }
+            else
+            {
+                const std::int32_t vx = vid[ck.tri][ck.region - TrianglePoint::VertexA];
+                for (std::size_t m = 0; m < nc && keep[k]; ++m)
+                {
+                    const Candidate& cm = cands[m];
+                    if (cm.region == TrianglePoint::Face)
+                    {
+                        if (contains3(vid[cm.tri], vx)) keep[k] = 0;
+                    }
+                    else if (cm.region <= TrianglePoint::EdgeCA)
+                    {
+                        const std::int32_t e = eid[cm.tri][cm.region - 1];
+                        if (ev[e][0] == vx || ev[e][1] == vx) keep[k] = 0;
+                    }
+                    else if (m < k && keep[m]
+                          && vid[cm.tri][cm.region - TrianglePoint::VertexA] == vx)
+                    {
+                        keep[k] = 0;  // the same vertex seen from another triangle
+                    }
+                }
+            }
+        }
+        std::size_t m = 0;
+        for (std::size_t k = 0; k < nc; ++k)
+        {
+            if (keep[k]) cands[m++] = cands[k];
+        }
+        cands.resize(m);
+    }
+}
+
+void Engine::mergeSmoothSurfaces(std::vector<Candidate>& cands) const
+{
+    // One contact per smooth surface: of the candidates on connected
+    // triangles with normals within the smooth angle, keep the closest.
+    const auto& vid = walls_.vertexId;
+    if (cands.size() > 1)
+    {
+        std::sort(cands.begin(), cands.end(), [](const Candidate& p, const Candidate& q)
+        {
+            return p.dist < q.dist || (p.dist == q.dist && p.tri < q.tri);
+        });
+        const double cosSmooth = std::cos(settings_.wallSmoothAngleDeg*contact::pi/180);
+        std::size_t m = 0;
+        for (std::size_t k = 0; k < cands.size(); ++k)
+        {
+            bool merged = false;
+            for (std::size_t a = 0; a < m && !merged; ++a)
+            {
+                merged = cands[a].normal.dot(cands[k].normal) >= cosSmooth
+                      && shareVertex(vid[cands[a].tri], vid[cands[k].tri]);
+            }
+            if (!merged) cands[m++] = cands[k];
+        }
+        cands.resize(m);
+    }
+}
+
+void Engine::wallForces(double dtHistory, bool commitWalls)
+{
+    prevContacts_.swap(contacts_);
+    prevContactXi_.swap(contactXi_);
+    contacts_.clear();
+    contactXi_.clear();
+    ended_.clear();
+    const std::uint64_t idSnapshot = nextContactId_;
+    if (commitWalls)
+    {
+        ended_.insert(ended_.end(), pendingEnded_.begin(), pendingEnded_.end());
+        pendingEnded_.clear();
+    }
+
+    // Walk the wall list (sorted by particle) and the contacts of the previous
+    // step (sorted by particle) side by side.
+    const std::size_t nOld = prevContacts_.size();
+    std::size_t o = 0;
+    std::vector<Candidate>& cands = candScratch_;
+    std::size_t k = 0;
+    const std::size_t nw = wallList_.size();
+    while (k < nw)
+    {
+        const std::int32_t p = wallList_[k].particle;
+        std::size_t kEnd = k;
+        while (kEnd < nw && wallList_[kEnd].particle == p) ++kEnd;
+        while (o < nOld && prevContacts_[o].particle < p) ended_.push_back(prevContacts_[o++].contactId);
+        std::size_t oEnd = o;
+        while (oEnd < nOld && prevContacts_[oEnd].particle == p) ++oEnd;
+
+        touchingTriangles(p, k, kEnd, cands);
+        k = kEnd;
+        if (cands.size() > 1) selectWallContacts(p, cands);
+        matchedScratch_.assign(oEnd - o, 0);
+        for (const Candidate& cd : cands)
+        {
+            addWallContact(p, cd, matchPreviousContact(cd, r_[p], o, oEnd), oEnd, dtHistory);
+        }
+        for (std::size_t q = o; q < oEnd; ++q)
+        {
+            if (!matchedScratch_[q - o]) ended_.push_back(prevContacts_[q].contactId);
+        }
+        o = oEnd;
+    }
+    while (o < nOld) ended_.push_back(prevContacts_[o++].contactId);
+
+    if (!commitWalls)
+    {
+        // Forces only: keep the contact state as it was.
+        contacts_.swap(prevContacts_);
+        contactXi_.swap(prevContactXi_);
+        ended_.clear();
+        nextContactId_ = idSnapshot;
+    }
+}
+
+void Engine::touchingTriangles
+(
+    std::int32_t p, std::size_t k0, std::size_t k1, std::vector<Candidate>& cands
+) const
+{
+    const Vec3 xp = x_[p];
+    const double rp = r_[p];
+    cands.clear();
+    for (std::size_t k = k0; k < k1; ++k)
+    {
+        const std::int32_t tri = wallList_[k].tri;
+        const double s = walls_.normal[tri].dot(xp - walls_.a[tri]);
+        if (std::abs(s) >= rp) continue;
+        const TrianglePoint cp = closestPointOnTriangle
+            (xp, walls_.a[tri], walls_.b[tri], walls_.c[tri], walls_.normal[tri]);
+        const Vec3 d = xp - cp.point;
+        const double d2 = d.squaredNorm();
+        if (d2 >= rp*rp) continue;
+        Candidate cd;
+        cd.tri = tri;
+        cd.region = cp.region;
+        cd.dist = std::sqrt(d2);
+        cd.point = cp.point;
+        cd.normal = cd.dist > 0 ? Vec3(d/cd.dist) : Vec3((s >= 0 ? 1.0 : -1.0)*walls_.normal[tri]);
+        cands.push_back(cd);
+    }
+}
+
+std::size_t Engine::matchPreviousContact
+(
+    const Candidate& cd, double rp, std::size_t q0, std::size_t q1
+)
+{
+    // The same surface contact: normal within 45 degrees, contact point moved
+    // less than a radius.
+    const double cosMatch = std::cos(contact::pi/4);
+    std::size_t best = q1;
+    double bestDot = cosMatch;
+    for (std::size_t q = q0; q < q1; ++q)
+    {
+        if (matchedScratch_[q - q0]) continue;
+        const double dd = prevContacts_[q].normal.dot(cd.normal);
+        if (dd > bestDot && (prevContacts_[q].point - cd.point).squaredNorm() < rp*rp)
+        {
+            bestDot = dd;
+            best = q;
+        }
+    }
+    if (best < q1) matchedScratch_[best - q0] = 1;
+    return best;
+}
+
+void Engine::addWallContact
+(
+    std::int32_t p, const Candidate& cd, std::size_t prev, std::size_t noPrev, double dtHistory
+)
+{
+    WallContact wc;
+    Vec3 xi = Vec3::Zero();
+    if (prev < noPrev)
+    {
+        wc.contactId = prevContacts_[prev].contactId;
+        xi = prevContactXi_[prev];
+        wc.isNew = false;
+    }
+    else
+    {
+        wc.contactId = nextContactId_++;
+        wc.isNew = true;
+    }
+    const double rp = r_[p];
+    const double delta = rp - cd.dist;
+    if (delta > settings_.maxOverlapRatio*rp) overlapTrouble(p, cd.tri, delta, true);
+    const Vec3 vp = v_[p], wp = w_[p];
+    const double mp = 1.0/invMass_[p];
+    const std::int32_t patch = walls_.patchOf[cd.tri];
+    const WallPatch& wpatch = walls_.patches[patch];
+    const Vec3& n = cd.normal;
+    const double a = rp - 0.5*delta;
+    const Vec3 vrel = vp - a*wp.cross(n) - wpatch.velocity;
+    const contact::PairCoefficients& c = materials_.table()
+        [static_cast<std::size_t>(mat_[p])*materials_.size() + wpatch.material];
+    const contact::ContactForce cf =
+        contact::contactForce(c, delta, rp, mp, n, vrel, dtHistory, xi);
+    const Vec3 fn = cf.fn*n;
+    f_[p] += fn + cf.ft;
+    t_[p] += a*cf.ft.cross(n);
+    if (c.rolling == RollingLaw::ConstantTorque)
+    {
+        t_[p] += contact::rollingTorque(c.muR, rp, cf.fn, wp, dt_,
+            Sphere::invInertia(invMass_[p], rp));
+    }
+
+    wc.particle = p;
+    wc.particleId = id_[p];
+    wc.patch = patch;
+    wc.face = walls_.faceOf[cd.tri];
+    wc.point = cd.point;
+    wc.normal = n;
+    wc.forceNormal = fn;
+    wc.forceTangential = cf.ft;
+    wc.relVelocity = vrel;
+    wc.overlap = delta;
+    wc.radius = rp;
+    wc.mass = mp;
+    contacts_.push_back(wc);
+    contactXi_.push_back(xi);
+}
+
+} // namespace dem
