@@ -226,7 +226,7 @@ void Engine::checkTimeStep()
         }
         else
         {
-            fail(os.str(), " (or set TimeStepRules::warnOnly to go on at your own risk)");
+            fail(os.str(), " (or set ", settings_.names.warnOnly, " to go on at your own risk)");
         }
     }
     dtChecked_ = true;
@@ -413,7 +413,7 @@ void Engine::overlapTrouble(std::int32_t i, std::int32_t j, double delta, bool w
         100*delta/rMinPair, " % of the radius ", rMinPair, " m (limit ",
         100*settings_.maxOverlapRatio, " %); cause: contact too soft for the impact speed ",
         (wall ? v_[i].norm() : (v_[i] - v_[j]).norm()), " m/s, or dt = ", dt_,
-        " s too large; reduce dt, raise E, or raise EngineSettings::maxOverlapRatio");
+        " s too large; reduce dt, raise E, or raise ", settings_.names.maxOverlapRatio);
 }
 
 // ================================================================ observers

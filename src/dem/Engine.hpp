@@ -56,7 +56,15 @@ struct EngineSettings
     //  flows); no neighbour list is built and no particle pair needs contact
     //  properties. Walls act as always.
     bool particleCollisions = true;
-    //- Sort the particles by cell at every neighbour-list rebuild.
+    //- How the caller's input names the settings that the engine's messages
+    //  tell a user to change (a case dictionary's keywords, say)
+    struct SettingNames
+    {
+        std::string maxOverlapRatio = "EngineSettings::maxOverlapRatio";
+        std::string warnOnly = "TimeStepRules::warnOnly";
+    };
+    SettingNames names;
+        //- Sort the particles by cell at every neighbour-list rebuild.
     bool sortParticles = true;
     TimeStepRules timeStep;
 };
