@@ -7,6 +7,7 @@
 #include "checkedDictionary.H"
 #include "contactModel.H"
 #include "dragModel.H"
+#include "erosionModel.H"
 #include "wallPolyPatch.H"
 #include "FlatOutput.H"
 
@@ -184,34 +185,35 @@ void demSettings::readCoupling()
 }
 
 
+dem::Material demSettings::material(const word& name, const dictionary& d)
+{
+    dem::Material m;
+    m.name = name;
+    m.youngsModulus = cd::getScalar(d, "youngsModulus", cd::positive());
+    m.poissonRatio = cd::getScalar(d, "poissonRatio", cd::halfOpen(0, 0.5));
+    m.density = cd::getScalar(d, "density", cd::positive());
+    return m;
+}
+
+
+void demSettings::addMaterial(const word& name, const dem::Material& m)
+{
+    if (index_.count(name))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Material '" << name << "' is both a particle and a wall"
+            << " material in " << dict_.name() << nl
+            << "    give the wall material its own name"
+            << exit(FatalIOError);
+    }
+    index_[name] = label(materials_.size());
+    materials_.push_back(m);
+}
+
+
 void demSettings::readMaterials()
 {
     const dictionary& pm = cd::subDict(dict_, "particleMaterials");
-    const dictionary& wm = cd::subDict(dict_, "wallMaterials");
-
-    auto material = [](const word& name, const dictionary& d)
-    {
-        dem::Material m;
-        m.name = name;
-        m.youngsModulus = cd::getScalar(d, "youngsModulus", cd::positive());
-        m.poissonRatio = cd::getScalar(d, "poissonRatio", cd::halfOpen(0, 0.5));
-        m.density = cd::getScalar(d, "density", cd::positive());
-        return m;
-    };
-    auto add = [&](const word& name, const dem::Material& m)
-    {
-        if (index_.count(name))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Material '" << name << "' is both a particle and a wall"
-                << " material in " << dict_.name() << nl
-                << "    give the wall material its own name"
-                << exit(FatalIOError);
-        }
-        index_[name] = label(materials_.size());
-        materials_.push_back(m);
-    };
-
     for (const entry& e : pm)
     {
         if (!e.isDict())
@@ -225,7 +227,7 @@ void demSettings::readMaterials()
         (
             e.dict(), {"youngsModulus", "poissonRatio", "density"}
         );
-        add(e.keyword(), material(e.keyword(), e.dict()));
+        addMaterial(e.keyword(), material(e.keyword(), e.dict()));
         particleMaterials_.append(e.keyword());
     }
     if (particleMaterials_.empty())
@@ -234,6 +236,8 @@ void demSettings::readMaterials()
             << "particleMaterials is empty: define at least one material"
             << exit(FatalIOError);
     }
+
+    const dictionary& wm = cd::subDict(dict_, "wallMaterials");
     for (const entry& e : wm)
     {
         if (!e.isDict())
@@ -251,7 +255,7 @@ void demSettings::readMaterials()
                 "plasticFlowPressure", "lambda"
             }
         );
-        add(e.keyword(), material(e.keyword(), d));
+        addMaterial(e.keyword(), material(e.keyword(), d));
         wallMaterials_.append(e.keyword());
         if (!erosion_.any())
         {
@@ -278,20 +282,14 @@ void demSettings::readErosion()
         return;
     }
     const dictionary& ed = dict_.subDict("erosion");
-    cd::checkKeywords(ed, {"models", "rateWindowStart"});
     const wordList names(ed.get<wordList>("models"));
+    wordList keys({"models", "rateWindowStart"});
     for (const word& n : names)
     {
-        if (n == "SIEM") erosion_.siem = true;
-        else if (n == "Finnie") erosion_.finnie = true;
-        else
-        {
-            FatalIOErrorInFunction(ed)
-                << "Unknown erosion model '" << n << "' in "
-                << ed.name() << nl << "    allowed: (SIEM Finnie)"
-                << exit(FatalIOError);
-        }
+        erosionModel::New(n, ed)->enable(erosion_.models);
+        keys.append(n);   // the model's coefficients
     }
+    cd::checkKeywords(ed, keys);
     erosion_.rateWindowStart =
         cd::getScalar(ed, "rateWindowStart", cd::nonNegative(), 0);
 }

@@ -29,6 +29,7 @@ Description
 
 #include "dem/Engine.hpp"
 #include "erosion/WallMaterial.hpp"
+#include "erosion/ErosionAccumulator.hpp"
 
 #include <map>
 
@@ -86,11 +87,11 @@ public:
 
     struct erosion
     {
-        bool siem = false;
-        bool finnie = false;
+        //- The models that are on (erosionModel's table)
+        ::erosion::Models models{false, false};
         scalar rateWindowStart = 0;
 
-        bool any() const { return siem || finnie; }
+        bool any() const { return models.siem || models.finnie; }
     };
 
 private:
@@ -116,6 +117,12 @@ private:
 
 
     // Private Member Functions
+
+        //- A material's elastic properties and density
+        static dem::Material material(const word& name, const dictionary& d);
+
+        //- Add a material under its engine index (every name once)
+        void addMaterial(const word& name, const dem::Material& m);
 
         void readTimeStep();
         void readCoupling();

@@ -79,7 +79,7 @@ wallErosion::wallErosion
         new erosion::ErosionAccumulator
         (
             patches, settings.wallErosion(), mu,
-            erosion::Models{es.siem, es.finnie}
+            es.models
         )
     );
     const auto& matIndex = engine.materialIndex();
