@@ -249,7 +249,6 @@ void demCloud::evolveSteps()
     const scalar t0 = runTime.value() - dtCfd;
     const auto leave = [this](std::size_t i, const point& x) { leaveDomain(i, x); };
     particleMigration* m = migration_.get();
-    const auto frozen = [m](std::size_t i) { return m && m->isStray(i); };
 
     cells_.setGasVelocity(fluid_.U());
     fluid_.beginStep();
@@ -270,7 +269,7 @@ void demCloud::evolveSteps()
     {
         const auto c0 = steadyClock::now();
         inject(t0 + s*h, h);
-        fluid_.forces(engine_, cells_, frozen);
+        fluid_.forces(engine_, cells_, m ? m->strays() : nullptr);
         const auto c1 = steadyClock::now();
         engine_.step();
         const auto c2 = steadyClock::now();

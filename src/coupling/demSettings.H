@@ -155,7 +155,6 @@ public:
 
         const std::vector<dem::Material>& materials() const { return materials_; }
         const wordList& particleMaterials() const { return particleMaterials_; }
-        const wordList& wallMaterials() const { return wallMaterials_; }
         //- Erosion properties of the wall materials (in wallMaterials order;
         //  empty when no erosion model is on)
         const std::vector<::erosion::WallMaterial>& wallErosion() const

@@ -104,7 +104,7 @@ void fluidCoupling::forces
 (
     dem::Engine& engine,
     particleCells& cells,
-    const std::function<bool(std::size_t)>& frozen
+    const char* frozen
 )
 {
     const std::size_t n = engine.ownedCount();
@@ -122,7 +122,7 @@ void fluidCoupling::forces
     {
         const label c = cells.cell(i);
         const point xi(x[i].x(), x[i].y(), x[i].z());
-        const vector& Uf = cells.gasVelocity(i, xi, frozen(i));
+        const vector& Uf = cells.gasVelocity(i, xi, frozen && frozen[i]);
         const vector vi(v[i].x(), v[i].y(), v[i].z());
         const vector slip = Uf - vi;
         const scalar d = 2*r[i];

@@ -90,12 +90,13 @@ public:
 
     //- The fluid force on every owned particle (the engine's external
     //  forces); adds the drag to the sums of the gas source.
-    //  frozen(i): particle i keeps the gas velocity last interpolated
+    //  frozen (nullptr: none): frozen[i] != 0: particle i keeps the gas
+    //  velocity last interpolated
     void forces
     (
         dem::Engine& engine,
         particleCells& cells,
-        const std::function<bool(std::size_t)>& frozen
+        const char* frozen
     );
 
     //- End a CFD step: the averaged source, the void fraction and the mean
@@ -111,8 +112,6 @@ public:
     //- The momentum source of the gas, semi-implicit in U (kinematic)
     tmp<fvVectorMatrix> SU(volVectorField& U) const;
 
-    const volScalarField& Ksum() const { return Ksum_; }
-    const volVectorField& KU() const { return KU_; }
     const vector& gasSource() const { return gasSource_; }
     const vector& particleDrag() const { return particleDrag_; }
 };

@@ -44,7 +44,11 @@ particleCells::particleCells
     tetFace_(engine.addParticleArray<label>("tetFace", -1)),
     tetPt_(engine.addParticleArray<label>("tetPoint", -1)),
     cellPoint_(nullptr)
-{}
+{
+    // The engine keeps its particles in the order of their cells: the loops
+    // over the particles walk the gas fields in their own order
+    engine.setSortKey(&cell_);
+}
 
 
 // * * * * * * * * * * * * * * Private Functions  * * * * * * * * * * * * * //
@@ -186,22 +190,12 @@ void particleCells::setGasVelocity(const volVectorField& U)
 }
 
 
-const vector& particleCells::gasVelocity
-(
-    std::size_t i,
-    const point& x,
-    bool frozen
-)
+void particleCells::interpolate(std::size_t i, const point& x, label celli)
 {
-    const label c = cell_[i];
-    if (!frozen && magSqr(x - xInterp_[i]) > sqr(interpolationUpdate_*cellSize_[c]))
-    {
-        Uf_[i] = cellPoint_
-          ? interpolateCellPoint(x, c, i)
-          : UInterp_->interpolate(x, c);
-        xInterp_[i] = x;
-    }
-    return Uf_[i];
+    Uf_[i] = cellPoint_
+      ? interpolateCellPoint(x, celli, i)
+      : UInterp_->interpolate(x, celli);
+    xInterp_[i] = x;
 }
 
 

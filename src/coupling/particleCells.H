@@ -69,6 +69,9 @@ class particleCells
     //  the tetrahedron that held it last
     vector interpolateCellPoint(const point& x, label celli, std::size_t i);
 
+    //- Interpolate the gas velocity at particle i at x in celli
+    void interpolate(std::size_t i, const point& x, label celli);
+
 public:
 
     //- Where a particle whose position is still to be used was: far
@@ -86,7 +89,6 @@ public:
     const meshSearch& search() const { return search_; }
 
     label cell(std::size_t i) const { return cell_[i]; }
-    const dem::ParticleArray<label>& cells() const { return cell_; }
 
     //- Locate x starting from cell hint; -1 when outside the mesh
     label locate(const point& x, label hint) const;
@@ -114,7 +116,20 @@ public:
     void setGasVelocity(const volVectorField& U);
 
     //- The gas velocity at particle i at x; frozen: as last interpolated
-    const vector& gasVelocity(std::size_t i, const point& x, bool frozen);
+    //  (inline: called for every particle at every sub-step)
+    const vector& gasVelocity(std::size_t i, const point& x, bool frozen)
+    {
+        const label c = cell_[i];
+        if
+        (
+            !frozen
+         && magSqr(x - xInterp_[i]) > sqr(interpolationUpdate_*cellSize_[c])
+        )
+        {
+            interpolate(i, x, c);
+        }
+        return Uf_[i];
+    }
 };
 
 } // End namespace Foam

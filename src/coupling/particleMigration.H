@@ -137,6 +137,9 @@ public:
     //- Particle i is a stray that waits for the next refresh
     bool isStray(std::size_t i) const { return stray_[i] != 0; }
 
+    //- Per owned particle: a stray (the gas velocity of its last cell here)
+    const char* strays() const { return stray_.data(); }
+
     //- Particle i at x outside this processor's cells: a stray when a
     //  neighbour's cell holds x
     bool takeStray(std::size_t i, const point& x);

@@ -173,7 +173,11 @@ public:
     //  life (also when the engine is moved). Throws if the name is taken.
     template<class T>
     ParticleArray<T>& addParticleArray(const std::string& name, const T& initial = T());
-    //- Called after sortParticles (when it moved particles) and after
+    //- Sort the particles by this key of each particle (a caller's cell
+    //  index, so that the caller's per-cell data are walked in order), the
+    //  engine's grid order within one key; nullptr: by the grid alone.
+    void setSortKey(const ParticleArray<std::int32_t>* key) { sortKey_ = key; }
+        //- Called after sortParticles (when it moved particles) and after
     //  removeParticles with the map old index -> new index of the particles
     //  (-1: removed), so that a caller can remap lists of indices it keeps
     //  (entries are remapped, the order of a list is the caller's).
@@ -382,6 +386,7 @@ private:
     std::vector<std::uint16_t> nbCount_;        //!< neighbours of each particle
     std::vector<std::unique_ptr<ParticleArrayBase>> arrays_;   //!< the callers' (addParticleArray)
     std::function<void(const std::vector<std::int32_t>&)> reorderHook_;
+    const ParticleArray<std::int32_t>* sortKey_ = nullptr;
 
     // Neighbour lists.
     std::vector<Neighbour> nb_;

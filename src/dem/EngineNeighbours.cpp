@@ -60,8 +60,22 @@ void Engine::sortParticles(const CellGrid& grid)
     {
         const std::int32_t k = start[cell[i]]++;
         perm[k] = static_cast<std::int32_t>(i);
-        inv[i] = k;
     }
+    if (sortKey_)
+    {
+        // The caller's key first (its cell, say), the grid order within one
+        // key; unkeyed particles (key < 0) last
+        const ParticleArray<std::int32_t>& key = *sortKey_;
+        auto rank = [&key](std::int32_t i)
+        {
+            return key[i] < 0 ? std::numeric_limits<std::int32_t>::max() : key[i];
+        };
+        std::stable_sort(perm.begin(), perm.end(), [&](std::int32_t a, std::int32_t b)
+        {
+            return rank(a) < rank(b);
+        });
+    }
+    for (std::size_t k = 0; k < np; ++k) inv[perm[k]] = static_cast<std::int32_t>(k);
     bool identity = true;
     for (std::size_t k = 0; k < np && identity; ++k) identity = perm[k] == static_cast<std::int32_t>(k);
     if (identity) return;
@@ -124,8 +138,9 @@ void Engine::rebuild()
     }
 
     buildPairList(grid, cellOf, cellStart, order);
-    // The list was filled in cell order; store it in particle order.
-    if (!sorted) storePairListByParticle(order);
+    // The list was filled in cell order; store it in particle order (which
+    // is cell order only when sorted by the grid alone).
+    if (!sorted || sortKey_) storePairListByParticle(order);
     if (nb_.capacity() > nb_.size() + nb_.size()/4 + 1024) nb_.shrink_to_fit();
     storeBuildPositions(grid.origin);
     restoreHistories();

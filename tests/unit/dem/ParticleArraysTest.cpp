@@ -256,3 +256,56 @@ TEST(ParticleArrays, MemoryBytesCountThem)
     EXPECT_GE(a.bytes(), eng.size()*sizeof(double));
     EXPECT_EQ(eng.memoryBytes(), before + a.bytes());
 }
+
+// A caller's sort key (its cell of each particle, here horizontal slabs
+// numbered from the top down) orders the particles at every rebuild; the
+// motion is that of the run sorted by the engine's grid alone up to the
+// round-off of the changed summation order, and the pair list still pairs
+// the right particles (no false overlap stops the run).
+TEST(ParticleArrays, SortKeyOrdersTheParticles)
+{
+    Engine keyed = denseScene();
+    Engine plain = denseScene();
+    ParticleArray<std::int32_t>& key = keyed.addParticleArray<std::int32_t>("cell", -1);
+    keyed.setSortKey(&key);
+    const double slab = 2e-3, top = 0.04;
+    auto setKeys = [&]()
+    {
+        for (std::size_t i = 0; i < keyed.size(); ++i)
+            key[i] = static_cast<std::int32_t>((top - keyed.positions()[i].z())/slab);
+    };
+    const long before = keyed.neighbourListBuilds();
+    for (int s = 0; s < 400; ++s)
+    {
+        setKeys();
+        keyed.step();
+        plain.step();
+    }
+    EXPECT_GE(keyed.neighbourListBuilds() - before, 3);
+    // Right after a rebuild the keys (as set before it) do not decrease
+    setKeys();
+    const long builds = keyed.neighbourListBuilds();
+    for (int s = 0; s < 2000 && keyed.neighbourListBuilds() == builds; ++s)
+    {
+        keyed.step();
+        plain.step();
+        if (keyed.neighbourListBuilds() == builds) setKeys();
+    }
+    ASSERT_GT(keyed.neighbourListBuilds(), builds);
+    std::size_t disorder = 0;
+    for (std::size_t i = 1; i < keyed.size(); ++i) disorder += key[i] < key[i - 1];
+    EXPECT_EQ(disorder, 0u);
+
+    // Same motion: kinetic energy and the position of every particle by id
+    const double ek = plain.kineticEnergy();
+    EXPECT_NEAR(keyed.kineticEnergy(), ek, 1e-6*ek);
+    double worst = 0;
+    for (std::size_t i = 0; i < plain.size(); ++i)
+    {
+        const std::int32_t k = keyed.indexOf(plain.ids()[i]);
+        ASSERT_GE(k, 0);
+        worst = std::max(worst, (keyed.positions()[k] - plain.positions()[i]).norm());
+    }
+    std::printf("sort key: %zu particles, largest position difference %.3g m\n", plain.size(), worst);
+    EXPECT_LT(worst, 1e-9);
+}
