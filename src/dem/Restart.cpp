@@ -255,6 +255,7 @@ void Engine::load(std::istream& is)
     e.observers_ = observers_;
     e.beforeForces_ = beforeForces_;
     e.reorderHook_ = reorderHook_;
+    e.sortKey_ = sortKey_;
     e.arrays_ = std::move(arrays_);
     for (const auto& a : e.arrays_)
     {

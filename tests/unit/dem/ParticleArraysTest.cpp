@@ -308,4 +308,20 @@ TEST(ParticleArrays, SortKeyOrdersTheParticles)
     }
     std::printf("sort key: %zu particles, largest position difference %.3g m\n", plain.size(), worst);
     EXPECT_LT(worst, 1e-9);
+
+    // The key stays the engine's after a restart
+    std::stringstream state;
+    keyed.save(state);
+    keyed.load(state);
+    setKeys();
+    const long loaded = keyed.neighbourListBuilds();
+    for (int s = 0; s < 4000 && keyed.neighbourListBuilds() == loaded; ++s)
+    {
+        keyed.step();
+        if (keyed.neighbourListBuilds() == loaded) setKeys();
+    }
+    ASSERT_GT(keyed.neighbourListBuilds(), loaded);
+    disorder = 0;
+    for (std::size_t i = 1; i < keyed.size(); ++i) disorder += key[i] < key[i - 1];
+    EXPECT_EQ(disorder, 0u) << "after load";
 }
