@@ -126,7 +126,7 @@ void demCloud::setUp()
 
     if (state_.found())
     {
-        state_.read(stateParts());
+        state_.read(stateParts());   // with the window, if it had begun
     }
     else
     {
@@ -138,6 +138,7 @@ void demCloud::setUp()
             first + Pstream::myProcNo(), max(Pstream::nProcs(), 1)
         );
     }
+    erosion_->startRateWindowIfDue(mesh_.time().value());
 }
 
 
@@ -287,6 +288,7 @@ void demCloud::evolveSteps()
         report_.time(cloudReport::part::halo, seconds(c3, c4));
     }
     fluid_.endStep(engine_, cells_);
+    erosion_->startRateWindowIfDue(runTime.value());
 
     report_.writeTotals(engine_, *erosion_);
     if (runTime.timeIndex() % settings_.logInterval() == 0)

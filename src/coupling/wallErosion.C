@@ -8,6 +8,14 @@
 
 using namespace Foam;
 
+namespace
+{
+
+//- A time within this relative round-off below rateWindowStart reaches it
+constexpr scalar windowStartRoundOff = 1e-12;
+
+} // End anonymous namespace
+
 
 const std::vector<wallErosion::fieldSpec>& wallErosion::fieldSpecs()
 {
@@ -91,7 +99,6 @@ wallErosion::wallErosion
         }
     );
     engine.addObserver(accumulator_.get());
-    accumulator_->startRateWindow(rateWindowStart_);
 
     const std::vector<fieldSpec>& specs = fieldSpecs();
     fields_.setSize(label(specs.size()));
@@ -136,7 +143,9 @@ void wallErosion::updateFields(scalar t, const processorHalo* halo)
     // vals[field][wall patch]: this processor's faces, then the neighbours'
     // faces held here; the rates are zero until the window has begun
     const std::vector<fieldSpec>& specs = fieldSpecs();
-    const bool inWindow = t > rateWindowStart_;
+    const bool inWindow =
+        accumulator_->rateWindowStarted()
+     && t > accumulator_->rateWindowStart();
     List<std::vector<std::vector<double>>> vals(fields_.size());
     forAll(fields_, fi)
     {
@@ -170,6 +179,25 @@ void wallErosion::updateFields(scalar t, const processorHalo* halo)
                 pf[facei] = vals[fi][wi][facei];
             }
         }
+    }
+}
+
+
+void wallErosion::startRateWindowIfDue(scalar t)
+{
+    // The baseline of the rates is the erosion at the window's start: taken
+    // at the first time t >= rateWindowStart (the end of the CFD step that
+    // reaches it), which is then the window's start
+    if
+    (
+        accumulator_
+     && !accumulator_->rateWindowStarted()
+     && t >= rateWindowStart_*(1 - windowStartRoundOff)
+    )
+    {
+        accumulator_->startRateWindow(t);
+        Info<< "demCloud: erosion rates averaged from t = " << t << " s on"
+            << endl;
     }
 }
 

@@ -83,6 +83,10 @@ public:
     //  decomposed run: halo non-null)
     void updateFields(scalar t, const processorHalo* halo);
 
+    //- Start the averaging window of the rates at time t when t has
+    //  reached erosion/rateWindowStart and it has not begun yet
+    void startRateWindowIfDue(scalar t);
+
     //- Restart state (nothing when inactive)
     void writeState(std::ostream& os) const;
     void readState(std::istream& is);
