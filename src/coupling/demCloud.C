@@ -228,7 +228,8 @@ scalar demCloud::demTimeStep() const
     // The particles present and those the injectors may still bring
     const dem::TimeStepLimit lim = engine_.stableTimeStep
     (
-        sources_.minRadiusToCome(engine_.materials().size())
+        sources_.minRadiusToCome(engine_.materials().size()),
+        sources_.maxSpeedToCome(fluid_.U())
     );
     scalar dt = lim.dt;
     if (settings_.dtRequested() > 0)

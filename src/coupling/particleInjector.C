@@ -176,6 +176,21 @@ patchInjector::patchInjector
 }
 
 
+scalar patchInjector::maxSpeedToCome(const volVectorField& U) const
+{
+    if (!(massFlowRate_ > 0))
+    {
+        return 0;
+    }
+    if (!fluidVelocity_)
+    {
+        return mag(velocity_);
+    }
+    const vectorField& Uw = U.boundaryField()[patch_];
+    return Uw.size() ? max(mag(Uw)) : scalar(0);
+}
+
+
 void patchInjector::inject
 (
     scalar t,

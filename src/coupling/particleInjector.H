@@ -152,6 +152,10 @@ public:
     //  the DEM time step
     virtual scalar minDiameterToCome() const = 0;
 
+    //- Fastest speed of the particles still to come [m/s] (0: none) on
+    //  this processor, for the automatic impact speed of the DEM step
+    virtual scalar maxSpeedToCome(const volVectorField& U) const = 0;
+
     //- Largest diameter the injector ever delivers [m] (the halo width of
     //  decomposed runs)
     virtual scalar maxDiameter() const = 0;
@@ -214,6 +218,8 @@ public:
         return massFlowRate_ > 0 ? sizes_->minDiameter() : 0;
     }
 
+    virtual scalar maxSpeedToCome(const volVectorField& U) const;
+
     virtual scalar maxDiameter() const { return sizes_->maxDiameter(); }
 
     virtual scalar minDiameter() const { return sizes_->minDiameter(); }
@@ -257,6 +263,9 @@ public:
 
     //- Inserted when the cloud is built, before any time step is chosen
     virtual scalar minDiameterToCome() const { return 0; }
+
+    //- Already in the engine when the first step is chosen
+    virtual scalar maxSpeedToCome(const volVectorField&) const { return 0; }
 
     virtual scalar maxDiameter() const;
     virtual scalar minDiameter() const;

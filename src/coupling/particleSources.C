@@ -98,6 +98,17 @@ std::pair<scalar, scalar> particleSources::diameterRange() const
 }
 
 
+scalar particleSources::maxSpeedToCome(const volVectorField& U) const
+{
+    scalar v = 0;
+    forAll(injectors_, i)
+    {
+        v = max(v, injectors_[i].maxSpeedToCome(U));
+    }
+    return returnReduce(v, maxOp<scalar>());
+}
+
+
 std::vector<double> particleSources::minRadiusToCome(label nMaterials) const
 {
     std::vector<double> minRadius(nMaterials, 0.0);

@@ -56,6 +56,10 @@ public:
     //  all processors (the smallest is the largest when none is known)
     std::pair<scalar, scalar> diameterRange() const;
 
+    //- Fastest speed of the particles still to come [m/s], over all
+    //  processors (collective)
+    scalar maxSpeedToCome(const volVectorField& U) const;
+
     //- Per engine material: the smallest radius still to come (0: none)
     std::vector<double> minRadiusToCome(label nMaterials) const;
 

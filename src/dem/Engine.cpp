@@ -138,7 +138,10 @@ std::vector<double> Engine::smallestRadii(const std::vector<double>& minRadius, 
     return rMin;
 }
 
-TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
+TimeStepLimit Engine::stableTimeStep
+(
+    const std::vector<double>& minRadius, double speedToCome
+) const
 {
     const TimeStepRules& rules = settings_.timeStep;
     const int nm = materials_.size();
@@ -148,6 +151,7 @@ TimeStepLimit Engine::stableTimeStep(const std::vector<double>& minRadius) const
 
     double vMax = 0;
     const std::vector<double> rMin = smallestRadii(minRadius, vMax);
+    vMax = std::max(vMax, speedToCome);
     const double vImp = rules.impactSpeed > 0 ? rules.impactSpeed : 2*vMax;
     auto massOf = [&](int m) { return Sphere::mass(materials_[m].density, rMin[m]); };
     auto consider = [&](double dt, const std::string& why)

@@ -259,8 +259,13 @@ public:
     //- The largest stable step for the loaded materials and particles (physics 1.6).
     TimeStepLimit stableTimeStep() const;
     //- The same, as if particles of radius minRadius[m] of material m were
-    //  present too (particles about to be inserted); entries <= 0 are ignored
-    TimeStepLimit stableTimeStep(const std::vector<double>& minRadius) const;
+    //  present too (particles about to be inserted; entries <= 0 are
+    //  ignored), and, for the automatic impact speed (impactSpeed 0: twice
+    //  the fastest particle), as if one moved at speedToCome [m/s]
+    TimeStepLimit stableTimeStep
+    (
+        const std::vector<double>& minRadius, double speedToCome = 0
+    ) const;
     const EngineSettings& settings() const { return settings_; }
     const TimeStepRules& timeStepRules() const { return settings_.timeStep; }
     void setTimeStepRules(const TimeStepRules& r);

@@ -77,3 +77,27 @@ TEST(EngineOptions, StableTimeStepForParticlesToBeInserted)
     EXPECT_DOUBLE_EQ(eng.stableTimeStep({1e-3, 0}).dt, now.dt);
     EXPECT_LT(eng.stableTimeStep({2.5e-4, 0}).dt, now.dt);
 }
+
+TEST(EngineOptions, AutomaticImpactSpeedCountsTheSpeedToCome)
+{
+    // impactSpeed 0: the Hertz rule takes twice the fastest particle; a
+    // particle about to be inserted at speed v counts as one present at v,
+    // also in an engine that holds no particle yet
+    dem::Engine eng;
+    const int glass = eng.addMaterial({"glass", 7e10, 0.25, 2650});
+    const int steel = eng.addMaterial({"steel", 2e11, 0.3, 7850});
+    eng.setPairProperties(glass, glass, {0.9, 0.3});
+    eng.setPairProperties(glass, steel, {0.9, 0.3});
+    demtest::addPlane(eng, "floor", steel, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.1, 2);
+    const double r = 1e-4, v = 25;
+    const dem::TimeStepLimit ahead = eng.stableTimeStep({r, 0}, v);
+    ASSERT_TRUE(std::isfinite(ahead.dt));
+    eng.insertParticle(Vec3(0, 0, 0.01), r, glass, Vec3(v, 0, 0));
+    const dem::TimeStepLimit now = eng.stableTimeStep();
+    EXPECT_DOUBLE_EQ(ahead.dt, now.dt);
+    EXPECT_EQ(ahead.reason, now.reason);
+    // without the speed to come, only the Rayleigh rule limits the empty engine
+    dem::Engine empty;
+    empty.addMaterial({"glass", 7e10, 0.25, 2650});
+    EXPECT_GT(empty.stableTimeStep({r}).dt, now.dt);
+}
