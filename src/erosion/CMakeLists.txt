@@ -6,6 +6,7 @@ add_library(erosionModels STATIC
   Finnie.cpp
   Siem.cpp
   ErosionAccumulator.cpp
+  ErosionAccumulatorState.cpp
 )
 target_include_directories(erosionModels PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
