@@ -212,6 +212,7 @@ void demCloud::inject(scalar t, scalar dt)
         t, dt, fluid_.U(), walls_, engine_,
         [this](std::size_t i, const particleInjector::newParticle& np)
         {
+            cells_.checkFits(label(engine_.ids()[i]), np.x, np.d, np.cell);
             cells_.place(i, np.x, np.cell);
             if (migration_)
             {

@@ -5,6 +5,7 @@
 
 #include "particleCells.H"
 #include "tetIndices.H"
+#include "mathematicalConstants.H"
 
 using namespace Foam;
 
@@ -36,6 +37,7 @@ particleCells::particleCells
     cellSize_(cbrt(mesh.V().field())),
     interpolationUpdate_(settings.interpolationUpdate),
     scheme_(settings.interpolation),
+    maxVolumeRatio_(settings.coupled() ? 1 - settings.alphaMin : GREAT),
     cell_(engine.addParticleArray<label>("cell", -1)),
     xLocated_(engine.addParticleArray<point>("xLocated", nowhere)),
     safe_(engine.addParticleArray<scalar>("safeDistance", 0)),
@@ -99,7 +101,49 @@ vector particleCells::interpolateCellPoint
 }
 
 
+void particleCells::checkFits
+(
+    label id,
+    const point& x,
+    scalar d,
+    label celli
+) const
+{
+    const scalar Vc = mesh_.V()[celli];
+    if (!(constant::mathematical::pi/6*pow3(d) > maxVolumeRatio_*Vc))
+    {
+        return;
+    }
+    const scalar dx = cellSize_[celli];
+    FatalErrorInFunction
+        << "Particle " << id << " at " << x << " (d = " << d << " m) is too"
+        << " large for its cell " << celli << " (dx = " << dx
+        << " m, the cube root of the cell volume): d/dx = " << d/dx
+        << ", its volume " << constant::mathematical::pi/6*pow3(d)/Vc
+        << " times the cell's" << nl
+        << "    Two- and four-way coupling needs d/dx <= "
+        << maxDiameterRatio() << " (the particle volume at most"
+        << " 1 - coupling/alphaMin = " << maxVolumeRatio_ << " of its cell):"
+        << " a larger particle floors the void fraction of its cell and"
+        << " loses solid volume (coupling/smoothingLength spreads the"
+        << " volume, not the drag's reaction), and the gas in its cell"
+        << " moves with it, so that its drag is too low." << nl
+        << "    Coarsen the mesh there to cells of at least "
+        << d/maxDiameterRatio() << " m, or use smaller particles, or"
+        << " coupling/mode oneWay in constant/demProperties"
+        << exit(FatalError);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+scalar particleCells::maxDiameterRatio() const
+{
+    return maxVolumeRatio_ < 1
+      ? cbrt(6*maxVolumeRatio_/constant::mathematical::pi)
+      : GREAT;
+}
+
 
 label particleCells::locate(const point& x, label hint) const
 {
@@ -172,6 +216,10 @@ void particleCells::relocate
         {
             xInterp_[i] = nowhere;   // new cell: interpolate afresh
             tetFace_[i] = -1;
+            if (c >= 0)
+            {
+                checkFits(label(engine.ids()[i]), xi, 2*engine.radii()[i], c);
+            }
         }
         cell_[i] = c;
     }

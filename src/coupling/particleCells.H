@@ -20,6 +20,14 @@ Description
       - the tetrahedron of the cell's decomposition that held it last
         (cellPoint interpolation starts there).
 
+    In two- and four-way coupling a particle must fit its cell: its volume at
+    most (1 - alphaMin) of the cell's, d/dx <= (6 (1 - alphaMin)/pi)^(1/3)
+    with dx the cube root of the cell volume (1.10 at alphaMin 0.3). A larger
+    one would floor the void fraction of its cell alone and lose solid volume,
+    and the gas in its cell would follow it, so that its drag is too low
+    (validation/extremes/solverScenes.md, scene 1). A particle placed in, or
+    moving into, a cell it does not fit stops the run, naming it.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef particleCells_H
@@ -47,6 +55,9 @@ class particleCells
     const scalarField cellSize_;
     const scalar interpolationUpdate_;
     const demSettings::interpolationScheme scheme_;
+    //- Largest particle volume over cell volume (two-, four-way coupling:
+    //  1 - alphaMin; one-way: no limit)
+    const scalar maxVolumeRatio_;
 
     // Per particle (engine-owned)
 
@@ -90,11 +101,21 @@ public:
 
     label cell(std::size_t i) const { return cell_[i]; }
 
+    //- Cube root of the volume of celli [m]
+    scalar cellSize(label celli) const { return cellSize_[celli]; }
+
+    //- The largest d/dx a coupled run accepts (infinite for one-way)
+    scalar maxDiameterRatio() const;
+
     //- Locate x starting from cell hint; -1 when outside the mesh
     label locate(const point& x, label hint) const;
 
     //- Particle i is at x in celli (a new particle, or one placed anew)
     void place(std::size_t i, const point& x, label celli);
+
+    //- Stop the run when particle id at x, of diameter d, does not fit
+    //  celli (two- and four-way coupling)
+    void checkFits(label id, const point& x, scalar d, label celli) const;
 
     //- Particle i is in celli (restart: located again from there)
     void setCell(std::size_t i, label celli) { cell_[i] = celli; }
