@@ -145,7 +145,8 @@ void cloudReport::logStep
     const wallErosion& erosion,
     const particleMigration* migration,
     const fluidCoupling& fluid,
-    bool coupled
+    bool coupled,
+    scalar particleCourant
 ) const
 {
     const label nP = returnReduce(label(engine.ownedCount()), sumOp<label>());
@@ -173,7 +174,7 @@ void cloudReport::logStep
     {
         Info<< "demCloud: momentum exchange: gas source " << fluid.gasSource()
             << " N, drag on the particles " << fluid.particleDrag() << " N"
-            << endl;
+            << ", particle Courant number " << particleCourant << endl;
     }
 }
 

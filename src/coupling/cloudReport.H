@@ -100,7 +100,8 @@ public:
             const wallErosion& erosion,
             const particleMigration* migration,
             const fluidCoupling& fluid,
-            bool coupled
+            bool coupled,
+            scalar particleCourant
         ) const;
 
         //- Per-processor particles and halo sizes (collective)

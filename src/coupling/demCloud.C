@@ -55,7 +55,8 @@ demCloud::demCloud
     sources_(U.mesh(), settings_),
     fluid_(U, p, alphac, g, rhoF, muF, settings_.couplingSettings()),
     report_(U.mesh(), walls_),
-    state_(U.mesh())
+    state_(U.mesh()),
+    courant_(0)
 {
     engine_.setGravity(dem::Vec3(g.value().x(), g.value().y(), g.value().z()));
     engine_.setWarningHandler
@@ -290,6 +291,7 @@ void demCloud::evolveSteps()
         report_.time(cloudReport::part::halo, seconds(c3, c4));
     }
     fluid_.endStep(engine_, cells_);
+    checkCourant(dtCfd);
     erosion_->startRateWindowIfDue(runTime.value());
 
     report_.writeTotals(engine_, *erosion_);
@@ -298,9 +300,62 @@ void demCloud::evolveSteps()
         report_.logStep
         (
             engine_, nSub, h, *erosion_, m, fluid_,
-            settings_.couplingSettings().coupled()
+            settings_.couplingSettings().coupled(), courant_
         );
     }
+}
+
+
+void demCloud::checkCourant(scalar dt)
+{
+    courant_ = 0;
+    if (!settings_.couplingSettings().coupled())
+    {
+        return;   // the gas does not feel the particles
+    }
+    const std::size_t n = engine_.ownedCount();
+    const auto& v = engine_.velocities();
+    std::size_t iMax = n;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const label c = cells_.cell(i);
+        if (c < 0) continue;
+        const scalar co = v[i].norm()*dt/cells_.cellSize(c);
+        if (co > courant_)
+        {
+            courant_ = co;
+            iMax = i;
+        }
+    }
+    const scalar local = courant_;
+    reduce(courant_, maxOp<scalar>());
+    const bool adjustable =
+        mesh_.time().controlDict().getOrDefault("adjustTimeStep", false);
+    if (adjustable || !(courant_ > maxParticleCourant))
+    {
+        return;   // adjustable: the next CFD step is shortened (setDeltaT)
+    }
+    if (local == courant_ && iMax < n)
+    {
+        const label c = cells_.cell(iMax);
+        const scalar speed = v[iMax].norm();
+        FatalErrorInFunction
+            << "Particle " << engine_.ids()[iMax] << " at "
+            << toFoam(engine_.positions()[iMax]) << " moves "
+            << courant_ << " cells per CFD step of " << dt << " s"
+            << " (particle Courant number |v| deltaT/dx, |v| = " << speed
+            << " m/s, dx = " << cells_.cellSize(c) << " m of cell " << c
+            << "); two- and four-way coupling needs at most "
+            << maxParticleCourant << nl
+            << "    Set deltaT in system/controlDict to at most "
+            << maxParticleCourant*cells_.cellSize(c)/max(speed, VSMALL)
+            << " s, or adjustTimeStep yes (maxCo then also keeps the"
+            << " particle Courant number at most " << maxParticleCourant
+            << ")" << nl
+            << "    Nothing was written for time "
+            << mesh_.time().timeName() << exit(FatalError);
+    }
+    // else: the processor that holds the fastest particle stops the run
 }
 
 

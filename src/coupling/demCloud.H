@@ -66,6 +66,9 @@ private:
     std::unique_ptr<wallErosion> erosion_;
     //- Decomposed runs only
     std::unique_ptr<particleMigration> migration_;
+    //- Largest particle Courant number |v| dt_CFD/dx of the last CFD step
+    //  (two- and four-way coupling; 0 otherwise)
+    scalar courant_;
 
 
     // Private Member Functions
@@ -96,7 +99,17 @@ private:
         //- The particles in OpenFOAM's lagrangian format
         void writeParticles() const;
 
+        //- The largest particle Courant number of the step dt; stops the
+        //  run above maxParticleCourant when the CFD step is fixed
+        void checkCourant(scalar dt);
+
 public:
+
+    //- The largest |v| dt_CFD/dx of a particle in two- and four-way coupling:
+    //  a particle crosses at most one cell per CFD step (beyond, its own
+    //  wake drags it along: +25 % on the two-way settling velocity at 2,
+    //  validation/extremes/solverScenes.md, scene 5)
+    static constexpr scalar maxParticleCourant = 1;
 
     //- Construct from the carrier's fields and properties
     demCloud
@@ -116,6 +129,10 @@ public:
             return settings_.couplingSettings().formulation;
         }
         label nParticles() const { return label(engine_.ownedCount()); }
+
+        //- Largest particle Courant number |v| dt_CFD/dx of the last CFD
+        //  step (0 in one-way coupling)
+        scalar courantNumber() const { return courant_; }
 
     // Evolution
 

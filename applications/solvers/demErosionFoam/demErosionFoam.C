@@ -58,6 +58,15 @@ int main(int argc, char *argv[])
     {
         #include "readTimeControls.H"
         #include "CourantNo.H"
+        if (cloud.valid() && adjustTimeStep)
+        {
+            // maxCo also keeps the particles within one cell per CFD step
+            CoNum = max
+            (
+                CoNum,
+                maxCo*cloud->courantNumber()/demCloud::maxParticleCourant
+            );
+        }
         #include "setDeltaT.H"
 
         ++runTime;
