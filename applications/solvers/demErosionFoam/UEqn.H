@@ -21,6 +21,13 @@ if (cloud.valid())
 
 UEqn.relax();
 
+// The assembly evaluated the boundary conditions: a value that is not
+// finite stops the run here, naming its patch and face
+carrierChecks::finiteBoundary
+(
+    U, "on its boundary (after the momentum equation's assembly)"
+);
+
 if (pimple.momentumPredictor())
 {
     if (couplingModelB)
@@ -31,4 +38,8 @@ if (pimple.momentumPredictor())
     {
         solve(UEqn == alphac*(g - fvc::grad(p)));
     }
+    carrierChecks::finite
+    (
+        U, carrierChecks::stage::solved, "after the momentum predictor"
+    );
 }

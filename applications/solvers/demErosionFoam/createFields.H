@@ -18,33 +18,48 @@ const word continuousPhase
     transportProperties.getOrDefault<word>("continuousPhase", "air")
 );
 
+// A floating-point exception names the stage of the run and the state of U
+// and p; a value of p or U that is not a finite number stops the run naming
+// the file, the cell and what to change (carrierChecks.H)
+carrierChecks::watch(nullptr, nullptr);
+
 Info<< "Reading field p\n" << endl;
-volScalarField p
+autoPtr<volScalarField> pPtr
 (
-    IOobject
+    carrierChecks::read<volScalarField>
     (
-        "p",
-        runTime.timeName(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::AUTO_WRITE
-    ),
-    mesh
+        IOobject
+        (
+            "p",
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh
+    )
 );
+volScalarField& p = pPtr.ref();
 
 Info<< "Reading field U\n" << endl;
-volVectorField U
+autoPtr<volVectorField> UPtr
 (
-    IOobject
+    carrierChecks::read<volVectorField>
     (
-        "U",
-        runTime.timeName(),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::AUTO_WRITE
-    ),
-    mesh
+        IOobject
+        (
+            "U",
+            runTime.timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh
+    )
 );
+volVectorField& U = UPtr.ref();
+carrierChecks::watch(&U, &p);
+carrierChecks::setStage("setting up the run");
 
 #include "createPhi.H"
 

@@ -30,6 +30,7 @@ Description
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "demCloud.H"
+#include "carrierChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,6 +78,7 @@ int main(int argc, char *argv[])
 
         if (cloud.valid())
         {
+            carrierChecks::setStage("moving the particles (demCloud)");
             cloud->evolve();
             alphacf = fvc::interpolate(alphac);
             alphaPhic = alphacf*phi;
@@ -85,21 +87,28 @@ int main(int argc, char *argv[])
         // --- Pressure-velocity PIMPLE corrector loop
         while (pimple.loop())
         {
+            carrierChecks::setStage
+            (
+                "assembling and solving the gas momentum equation (U)"
+            );
             #include "UEqn.H"
 
             // --- Pressure corrector loop
             while (pimple.correct())
             {
+                carrierChecks::setStage("solving the pressure equation (p)");
                 #include "pEqn.H"
             }
 
             if (pimple.turbCorr())
             {
+                carrierChecks::setStage("correcting the turbulence model");
                 turbulence->correct();
             }
         }
 
         #include "checkSolution.H"
+        carrierChecks::setStage("writing the results");
 
         if (cloud.valid() && runTime.writeTime())
         {
@@ -109,6 +118,7 @@ int main(int argc, char *argv[])
         runTime.write();
 
         runTime.printExecutionTime(Info);
+        carrierChecks::setStage("starting the next CFD step");
     }
 
     if (cloud.valid())

@@ -45,6 +45,10 @@
         );
 
         pEqn.setReference(pRefCell, pRefValue);
+        carrierChecks::finiteBoundary
+        (
+            p, "on its boundary (before the pressure solve)"
+        );
 
         pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
 
