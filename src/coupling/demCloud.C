@@ -439,6 +439,7 @@ void demCloud::write()
 void demCloud::summary() const
 {
     report_.summary(engine_, *erosion_, migration_.get());
+    sources_.summary();
 }
 
 

@@ -80,6 +80,12 @@ autoPtr<particleInjector> particleInjector::New
 }
 
 
+treeBoundBox particleInjector::placementBox() const
+{
+    return treeBoundBox(mesh_.bounds());
+}
+
+
 void particleInjector::writeState(std::ostream& os) const
 {
     os << rng_;
@@ -293,6 +299,17 @@ void patchInjector::drawPoint(scalar d, point& x, label& celli, label& fi)
 }
 
 
+treeBoundBox patchInjector::placementBox() const
+{
+    const polyPatch& pp = mesh_.boundaryMesh()[patch_];
+    if (pp.empty())
+    {
+        return treeBoundBox(boundBox::invertedBox);
+    }
+    return treeBoundBox(pp.localPoints());
+}
+
+
 void patchInjector::writeState(std::ostream& os) const
 {
     particleInjector::writeState(os);
@@ -392,8 +409,12 @@ void positionsInjector::inject
         {
             FatalErrorInFunction
                 << "Particle " << i << " of " << file_ << " at " << x
-                << " (d = " << d << ") overlaps a wall" << nl
-                << "    move it at least d/2 away from the walls"
+                << " (d = " << d << ") " << lastRefusal_.c_str() << nl
+                << "    Move it clear of the walls (its centre at least d/2"
+                << " from them) and of the other particles (centres at"
+                << " least the sum of the radii apart); a bed settled in an"
+                << " earlier run is continued from that run's time"
+                << " (startFrom latestTime), not from a positions file"
                 << exit(FatalError);
         }
         out.push_back({x, d, velocity_, celli, firstId_ >= 0 ? firstId_ + i : -1});
@@ -406,6 +427,14 @@ scalar positionsInjector::maxDiameter() const
     scalar d = 0;
     for (const auto& p : list_) d = max(d, p.second());
     return d;
+}
+
+
+treeBoundBox positionsInjector::placementBox() const
+{
+    boundBox bb(boundBox::invertedBox);
+    for (const auto& p : list_) bb.add(p.first());
+    return treeBoundBox(bb);
 }
 
 

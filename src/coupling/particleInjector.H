@@ -58,10 +58,12 @@ Description
 #include "fvCFD.H"
 #include "runTimeSelectionTables.H"
 #include "sizeDistribution.H"
+#include "treeBoundBox.H"
 
 #include <functional>
 #include <iosfwd>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -82,7 +84,9 @@ public:
         label id;
     };
 
-    //- Whether a particle of diameter d may go to x in cell (clear of walls)
+    //- Whether a particle of diameter d may go to x in cell: clear of the
+    //  walls and of the particles there (an injector that must not skip a
+    //  particle reads why it was refused from lastRefusal())
     using acceptFunction = std::function<bool(const point&, scalar, label)>;
 
 protected:
@@ -92,6 +96,8 @@ protected:
     label material_;
     scalar density_;
     std::mt19937_64 rng_;
+    //- Why the accept function last refused a place (what it touches)
+    std::string lastRefusal_;
 
 public:
 
@@ -138,6 +144,11 @@ public:
     const word& name() const { return name_; }
     label material() const { return material_; }
 
+    //- The accept function's reason for refusing a place (set by the
+    //  caller of inject before the function returns false)
+    void refused(const std::string& why) { lastRefusal_ = why; }
+    const std::string& lastRefusal() const { return lastRefusal_; }
+
     //- The particles to insert over the interval [t, t + dt]
     virtual void inject
     (
@@ -162,6 +173,10 @@ public:
 
     //- Smallest diameter the injector ever delivers [m] (0: none)
     virtual scalar minDiameter() const = 0;
+
+    //- The box the injector places its particles in (the patch, the
+    //  positions); the default: everywhere
+    virtual treeBoundBox placementBox() const;
 
     //- Restart state (random generator, carried mass, ...)
     virtual void writeState(std::ostream& os) const;
@@ -224,6 +239,9 @@ public:
 
     virtual scalar minDiameter() const { return sizes_->minDiameter(); }
 
+    //- This processor's part of the patch
+    virtual treeBoundBox placementBox() const;
+
     virtual void writeState(std::ostream& os) const;
     virtual void readState(std::istream& is);
 };
@@ -269,6 +287,9 @@ public:
 
     virtual scalar maxDiameter() const;
     virtual scalar minDiameter() const;
+
+    //- The box of the file's positions
+    virtual treeBoundBox placementBox() const;
 
     //- Particles in the file
     label size() const { return list_.size(); }

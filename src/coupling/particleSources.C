@@ -6,6 +6,10 @@
 #include "particleSources.H"
 #include "FlatOutput.H"
 
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
 using namespace Foam;
 
 namespace
@@ -27,7 +31,11 @@ particleSources::particleSources
     const demSettings& settings
 )
 :
-    mesh_(mesh)
+    mesh_(mesh),
+    region_(boundBox::invertedBox),
+    dMax_(0),
+    nRefusedWall_(0),
+    nRefusedParticle_(0)
 {
     const dictionary& inj = settings.injection();
     for (const entry& e : inj)
@@ -59,6 +67,20 @@ particleSources::particleSources
                 e.keyword(), d, mesh, mi, settings.materials()[mi].density
             )
         );
+    }
+    forAll(injectors_, i)
+    {
+        dMax_ = max(dMax_, injectors_[i].maxDiameter());
+        const treeBoundBox bb = injectors_[i].placementBox();
+        if (bb.valid())
+        {
+            region_.add(bb);
+        }
+    }
+    if (region_.valid())
+    {
+        region_.min() -= vector::uniform(2*dMax_);
+        region_.max() += vector::uniform(2*dMax_);
     }
 }
 
@@ -122,6 +144,19 @@ std::vector<double> particleSources::minRadiusToCome(label nMaterials) const
 }
 
 
+void particleSources::summary() const
+{
+    const label nWall = returnReduce(nRefusedWall_, sumOp<label>());
+    const label nParticle = returnReduce(nRefusedParticle_, sumOp<label>());
+    if (nWall + nParticle > 0)
+    {
+        Info<< "demCloud injection: " << nWall + nParticle
+            << " places refused and drawn again (touching a wall " << nWall
+            << ", overlapping a particle " << nParticle << ")" << endl;
+    }
+}
+
+
 void particleSources::inject
 (
     scalar t,
@@ -132,27 +167,141 @@ void particleSources::inject
     const insertedFunction& inserted
 )
 {
-    const particleInjector::acceptFunction clearOfWalls =
-        [this, &walls](const point& x, scalar d, label celli)
+    // The particles a new one may touch: those near the injectors and those
+    // placed before it in this call, in a hash of cubes of the largest
+    // diameter; built at the first place to check
+    struct nearby
+    {
+        std::vector<point> x;
+        std::vector<scalar> r;
+        std::vector<label> id;
+        std::unordered_map<long long, std::vector<label>> cubes;
+        scalar h = 0;
+        bool built = false;
+
+        long long key(label i, label j, label k) const
+        {
+            return (static_cast<long long>(i) & 0x1fffff)
+                | ((static_cast<long long>(j) & 0x1fffff) << 21)
+                | ((static_cast<long long>(k) & 0x1fffff) << 42);
+        }
+        label cube(scalar c) const { return label(std::floor(c/h)); }
+        void add(const point& p, scalar rp, label idp)
+        {
+            const label n = label(x.size());
+            x.push_back(p);
+            r.push_back(rp);
+            id.push_back(idp);
+            cubes[key(cube(p.x()), cube(p.y()), cube(p.z()))].push_back(n);
+        }
+    } near;
+    near.h = max(dMax_, SMALL);
+
+    const auto buildNearby = [this, &near, &engine]()
+    {
+        near.built = true;
+        const auto& x = engine.positions();
+        const auto& r = engine.radii();
+        const auto& ids = engine.ids();
+        const std::size_t n = engine.ownedCount();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const point p(x[i].x(), x[i].y(), x[i].z());
+            if (region_.contains(p))
+            {
+                near.add(p, r[i], label(ids[i]));
+            }
+        }
+    };
+
+    particleInjector* current = nullptr;
+    const particleInjector::acceptFunction clearOfWallsAndParticles =
+        [this, &walls, &near, &buildNearby, &current]
+        (const point& x, scalar d, label celli)
         {
             const scalar r = 0.5*d;
             const polyBoundaryMesh& bm = mesh_.boundaryMesh();
-            auto clear = [&](label c)
+            const pointField& pts = mesh_.points();
+
+            // Walls: the wall faces of every cell within r of x (a walk from
+            // celli over the cells whose points come within r of x)
+            std::vector<label> todo(1, celli);
+            std::vector<label> seen(1, celli);
+            while (!todo.empty())
             {
+                const label c = todo.back();
+                todo.pop_back();
                 for (const label facei : mesh_.cells()[c])
                 {
                     if (mesh_.isInternalFace(facei)) continue;
-                    if (walls.engineOf(bm.whichPatch(facei)) < 0) continue;
-                    const pointHit h =
-                        mesh_.faces()[facei].nearestPoint(x, mesh_.points());
-                    if (h.distance() < r) return false;
+                    const label patchi = bm.whichPatch(facei);
+                    if (walls.engineOf(patchi) < 0) continue;
+                    const pointHit h = mesh_.faces()[facei].nearestPoint(x, pts);
+                    if (h.distance() < r)
+                    {
+                        std::ostringstream os;
+                        os  << "touches the wall patch '" << bm[patchi].name()
+                            << "' (face " << facei - bm[patchi].start()
+                            << "): its centre is " << h.distance()
+                            << " m from it, less than its radius " << r << " m";
+                        current->refused(os.str());
+                        ++nRefusedWall_;
+                        return false;
+                    }
                 }
-                return true;
-            };
-            if (!clear(celli)) return false;
-            for (const label c : mesh_.cellCells()[celli])
+                for (const label nb : mesh_.cellCells()[c])
+                {
+                    bool known = false;
+                    for (const label s : seen) known = known || s == nb;
+                    if (known) continue;
+                    seen.push_back(nb);
+                    // Nearer than r to x: one of its points is, or x is
+                    // inside the sphere around the cell's centre
+                    const scalar reach = r + mag(mesh_.C()[nb] - mesh_.C()[c]);
+                    if (magSqr(mesh_.C()[nb] - x) < sqr(reach))
+                    {
+                        todo.push_back(nb);
+                    }
+                }
+            }
+
+            // Particles
+            if (!near.built) buildNearby();
+            const label ci = near.cube(x.x());
+            const label cj = near.cube(x.y());
+            const label ck = near.cube(x.z());
+            for (label i = ci - 1; i <= ci + 1; ++i)
+            for (label j = cj - 1; j <= cj + 1; ++j)
+            for (label k = ck - 1; k <= ck + 1; ++k)
             {
-                if (!clear(c)) return false;
+                const auto it = near.cubes.find(near.key(i, j, k));
+                if (it == near.cubes.end()) continue;
+                for (const label n : it->second)
+                {
+                    const scalar delta = r + near.r[n] - mag(x - near.x[n]);
+                    const scalar rMin = min(r, near.r[n]);
+                    if (delta > injectionOverlap*rMin)
+                    {
+                        std::ostringstream os;
+                        os  << "overlaps ";
+                        if (near.id[n] >= 0)
+                        {
+                            os  << "particle " << near.id[n];
+                        }
+                        else
+                        {
+                            os  << "the particle placed before it";
+                        }
+                        os  << " at (" << near.x[n].x() << " "
+                            << near.x[n].y() << " " << near.x[n].z()
+                            << ") by " << delta << " m = "
+                            << 100*delta/rMin << " % of the smaller radius"
+                            << " (allowed " << 100*injectionOverlap << " %)";
+                        current->refused(os.str());
+                        ++nRefusedParticle_;
+                        return false;
+                    }
+                }
             }
             return true;
         };
@@ -161,7 +310,17 @@ void particleSources::inject
     forAll(injectors_, ii)
     {
         list.clear();
-        injectors_[ii].inject(t, dt, U, clearOfWalls, list);
+        current = &injectors_[ii];
+        // Each place accepted joins the particles the next ones may touch
+        const particleInjector::acceptFunction accept =
+            [&clearOfWallsAndParticles, &near]
+            (const point& x, scalar d, label celli)
+            {
+                if (!clearOfWallsAndParticles(x, d, celli)) return false;
+                near.add(x, 0.5*d, -1);
+                return true;
+            };
+        injectors_[ii].inject(t, dt, U, accept, list);
         const int mat = int(injectors_[ii].material());
         for (const auto& np : list)
         {

@@ -11,6 +11,18 @@ Description
     DEM wall: the wall faces of its cell and of the cells around it are
     checked before it is accepted.
 
+    A new particle must not touch a DEM wall: the wall faces within its
+    radius (of every cell it reaches, also for particles larger than their
+    cell) are checked before it is accepted. Nor may it overlap a particle
+    already there or placed before it in the same step by more than
+    injectionOverlap of the smaller radius: an overlap is elastic energy
+    that the contact gives back as speed at the first step (5 % of R between
+    two stiff spheres, E = 5 GPa, sends both off at 3 m/s; beyond the
+    engine's maxOverlap the first step stops). A patch injector draws
+    another place; the refused draws are counted and reported in the
+    summary. A positions file with such a particle stops the run, naming
+    it and what it touches.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef particleSources_H
@@ -41,7 +53,20 @@ private:
     const fvMesh& mesh_;
     PtrList<particleInjector> injectors_;
 
+    //- Where the injectors place particles, grown by the largest diameter
+    //  (the existing particles a new one may touch are inside)
+    treeBoundBox region_;
+    scalar dMax_;
+
+    //- Places refused: touching a wall, overlapping a particle
+    label nRefusedWall_;
+    label nRefusedParticle_;
+
 public:
+
+    //- Largest overlap of a new particle with one already there, over the
+    //  smaller radius (resting contacts of a packing, round-off)
+    static constexpr scalar injectionOverlap = 1e-3;
 
     particleSources(const fvMesh& mesh, const demSettings& settings);
 
@@ -62,6 +87,9 @@ public:
 
     //- Per engine material: the smallest radius still to come (0: none)
     std::vector<double> minRadiusToCome(label nMaterials) const;
+
+    //- Places refused over the run (summed over the processors)
+    void summary() const;
 
     //- Insert the particles the injectors deliver over [t, t + dt]
     void inject
