@@ -38,6 +38,7 @@ particleCells::particleCells
     interpolationUpdate_(settings.interpolationUpdate),
     scheme_(settings.interpolation),
     maxVolumeRatio_(settings.coupled() ? 1 - settings.alphaMin : GREAT),
+    warned_(false),
     cell_(engine.addParticleArray<label>("cell", -1)),
     xLocated_(engine.addParticleArray<point>("xLocated", nowhere)),
     safe_(engine.addParticleArray<scalar>("safeDistance", 0)),
@@ -110,11 +111,24 @@ void particleCells::checkFits
 ) const
 {
     const scalar Vc = mesh_.V()[celli];
+    const scalar dx = cellSize_[celli];
     if (!(constant::mathematical::pi/6*pow3(d) > maxVolumeRatio_*Vc))
     {
+        if (!warned_ && maxVolumeRatio_ < 1 && d > warnDiameterRatio*dx)
+        {
+            warned_ = true;
+            WarningInFunction
+                << "Particle " << id << " at " << x << " (d = " << d
+                << " m) in cell " << celli << " (dx = " << dx << " m):"
+                << " d/dx = " << d/dx << " > " << warnDiameterRatio
+                << "; two- and four-way coupling is then less accurate:"
+                << " the gas in its cell moves with it and its drag is too"
+                << " low (a lone bead settles 12 % too fast at d/dx = 0.5, 22 %"
+                << " at 1). Coarser cells, d/dx <= 0.25, are within a few %"
+                << " (reported once)" << endl;
+        }
         return;
     }
-    const scalar dx = cellSize_[celli];
     FatalErrorInFunction
         << "Particle " << id << " at " << x << " (d = " << d << " m) is too"
         << " large for its cell " << celli << " (dx = " << dx

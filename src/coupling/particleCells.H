@@ -26,7 +26,10 @@ Description
     one would floor the void fraction of its cell alone and lose solid volume,
     and the gas in its cell would follow it, so that its drag is too low
     (validation/extremes/solverScenes.md, scene 1). A particle placed in, or
-    moving into, a cell it does not fit stops the run, naming it.
+    moving into, a cell it does not fit stops the run, naming it. Above
+    d/dx = 0.5 the run goes on with one warning: the two-way settling
+    velocity of a lone bead is then 12 % (0.5) to 22 % (1) above its drag
+    law's (measured in a 10 d wide box; 1 % to 5 % at d/dx = 0.25).
 
 \*---------------------------------------------------------------------------*/
 
@@ -58,6 +61,8 @@ class particleCells
     //- Largest particle volume over cell volume (two-, four-way coupling:
     //  1 - alphaMin; one-way: no limit)
     const scalar maxVolumeRatio_;
+    //- Whether a particle with d/dx above warnDiameterRatio was reported
+    mutable bool warned_;
 
     // Per particle (engine-owned)
 
@@ -84,6 +89,9 @@ class particleCells
     void interpolate(std::size_t i, const point& x, label celli);
 
 public:
+
+    //- d/dx above which a coupled run warns (once)
+    static constexpr scalar warnDiameterRatio = 0.5;
 
     //- Where a particle whose position is still to be used was: far
     //  enough for any distance test, small enough to square
