@@ -225,10 +225,10 @@ void demCloud::inject(scalar t, scalar dt)
 }
 
 
-scalar demCloud::demTimeStep() const
+scalar demCloud::demTimeStep(dem::TimeStepLimit& lim) const
 {
     // The particles present and those the injectors may still bring
-    const dem::TimeStepLimit lim = engine_.stableTimeStep
+    lim = engine_.stableTimeStep
     (
         sources_.minRadiusToCome(engine_.materials().size()),
         sources_.maxSpeedToCome(fluid_.U())
@@ -256,7 +256,8 @@ void demCloud::evolveSteps()
 
     cells_.setGasVelocity(fluid_.U());
     fluid_.beginStep();
-    const scalar dtDem = demTimeStep();
+    dem::TimeStepLimit lim;
+    const scalar dtDem = demTimeStep(lim);
     if (m)
     {
         m->beginStep(cells_, leave);
@@ -266,6 +267,24 @@ void demCloud::evolveSteps()
         label(1), label(std::ceil(dtCfd/dtDem*(1 - subStepRoundOff)))
     );
     const scalar h = dtCfd/nSub;
+    if
+    (
+        settings_.dtRequested() > 0 && h > lim.dt
+     && !settings_.engineSettings().timeStep.warnOnly
+    )
+    {
+        // The engine would refuse it too; the message names the keyword
+        FatalErrorInFunction
+            << "timeStep/deltaT = " << settings_.dtRequested() << " s in"
+            << " constant/demProperties (a DEM step of " << h << " s in the"
+            << " CFD step of " << dtCfd << " s) exceeds the stable limit "
+            << lim.dt << " s set by the " << lim.reason.c_str() << nl
+            << "    Set timeStep/deltaT to at most " << lim.dt << " s, or to"
+            << " auto (the engine's limit); timeStep/onViolation warn goes"
+            << " on at your own risk" << nl
+            << "    Nothing was written for time " << runTime.timeName()
+            << exit(FatalError);
+    }
     engine_.setTimeStep(h);
 
     report_.beginStep();
@@ -331,9 +350,12 @@ void demCloud::checkCourant(scalar dt)
     reduce(courant_, maxOp<scalar>());
     const bool adjustable =
         mesh_.time().controlDict().getOrDefault("adjustTimeStep", false);
-    if (adjustable || !(courant_ > maxParticleCourant))
+    // Adjustable: the next CFD step is shortened (setDeltaT); beyond twice
+    // the limit (a first step too long, say) the step already went wrong
+    const scalar limit = (adjustable ? 2 : 1)*maxParticleCourant;
+    if (!(courant_ > limit))
     {
-        return;   // adjustable: the next CFD step is shortened (setDeltaT)
+        return;
     }
     if (local == courant_ && iMax < n)
     {
@@ -346,12 +368,16 @@ void demCloud::checkCourant(scalar dt)
             << " (particle Courant number |v| deltaT/dx, |v| = " << speed
             << " m/s, dx = " << cells_.cellSize(c) << " m of cell " << c
             << "); two- and four-way coupling needs at most "
-            << maxParticleCourant << nl
-            << "    Set deltaT in system/controlDict to at most "
+            << maxParticleCourant
+            << (adjustable ? " (2 for one step with adjustTimeStep yes)" : "")
+            << nl
+            << "    Set deltaT in system/controlDict"
+            << (adjustable ? " (the first step's)" : "") << " to at most "
             << maxParticleCourant*cells_.cellSize(c)/max(speed, VSMALL)
-            << " s, or adjustTimeStep yes (maxCo then also keeps the"
-            << " particle Courant number at most " << maxParticleCourant
-            << ")" << nl
+            << " s" << (adjustable ? ";" : ", or") << " adjustTimeStep yes"
+            << (adjustable ? " then keeps" : " (maxCo then also keeps)")
+            << " the particle Courant number at most " << maxParticleCourant
+            << nl
             << "    Nothing was written for time "
             << mesh_.time().timeName() << exit(FatalError);
     }

@@ -90,8 +90,9 @@ private:
         //- Add the particles the injectors deliver over [t, t + dt]
         void inject(scalar t, scalar dt);
 
-        //- The DEM step for this CFD step (the same on every processor)
-        scalar demTimeStep() const;
+        //- The DEM step for this CFD step (the same on every processor) and
+        //  the engine's stable limit
+        scalar demTimeStep(dem::TimeStepLimit& lim) const;
 
         //- The sub-steps of evolve() (exceptions of the engine propagate)
         void evolveSteps();
@@ -100,7 +101,8 @@ private:
         void writeParticles() const;
 
         //- The largest particle Courant number of the step dt; stops the
-        //  run above maxParticleCourant when the CFD step is fixed
+        //  run above maxParticleCourant when the CFD step is fixed, above
+        //  twice that with adjustTimeStep (a first step too long)
         void checkCourant(scalar dt);
 
 public:
