@@ -237,7 +237,7 @@ void particleSources::inject
                     const label patchi = bm.whichPatch(facei);
                     if (walls.engineOf(patchi) < 0) continue;
                     const pointHit h = mesh_.faces()[facei].nearestPoint(x, pts);
-                    if (h.distance() < r)
+                    if (h.distance() < (1 - injectionOverlap)*r)
                     {
                         std::ostringstream os;
                         os  << "touches the wall patch '" << bm[patchi].name()

@@ -64,8 +64,9 @@ private:
 
 public:
 
-    //- Largest overlap of a new particle with one already there, over the
-    //  smaller radius (resting contacts of a packing, round-off)
+    //- Largest overlap of a new particle with one already there (over the
+    //  smaller radius) or with a wall (over its radius): resting contacts of
+    //  a packing, round-off
     static constexpr scalar injectionOverlap = 1e-3;
 
     particleSources(const fvMesh& mesh, const demSettings& settings);
