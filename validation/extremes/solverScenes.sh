@@ -311,18 +311,20 @@ import solverScenes as ss; print('%.9g' % ss.terminalVelocity('SchillerNaumann',
         fi
     done
 
-    # The DEM step by hand; the engine's limit: 0.2 x the Rayleigh time of glass
+    # The DEM step by hand; the engine's limit as its own message states it
+    # (a first run with a step far too large)
     local dtDem
-    dtDem=$(python3 -c "
-import math; E, nu, rho, R = 1e7, 0.25, 2500, 5e-4
-G = E/(2*(1 + nu)); print('%.9g' % (0.2*math.pi*R*math.sqrt(rho/G)/(0.1631*nu + 0.8766)))")
+    c=$(newCase dragDilute demStep_probe)
+    set_ "$c" constant/demProperties timeStep/deltaT 1e-3
+    prepare "$c"; run "$c"
+    dtDem=$(grep -o "exceeds the stable limit [0-9.e+-]*" "$c/log" | head -n 1 | awk '{print $NF}')
     for k in 0.5 2; do
         c=$(newCase dragDilute demStep_$k)
         set_ "$c" constant/demProperties timeStep/deltaT "$(python3 -c "print('%.6g' % ($k*$dtDem))")"
         prepare "$c"; run "$c"; rc=$?
         if [ $k = 0.5 ]; then
             py settle $s "DEM deltaT=0.5 x limit" "$c" SchillerNaumann 0.01 1 \
-                "one-way settling with timeStep/deltaT = 0.5 x the engine's limit (0.2 Rayleigh times: $dtDem s)"
+                "one-way settling with timeStep/deltaT = 0.5 x the engine's limit ($dtDem s: the Hertz contact time at 1 m/s over 20)"
         else
             stopRow $s "DEM deltaT=2 x limit" "$c" $rc 0 \
                 "timeStep/deltaT = 2 x the engine's limit ($dtDem s)" \
