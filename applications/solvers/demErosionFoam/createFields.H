@@ -94,6 +94,10 @@ surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
 // constant/turbulenceProperties and names its fields k, epsilon, nut, ...
 surfaceScalarField alphaPhic("alphaPhi", alphacf*phi);
 
+// The superficial flux of the step before (the face-momentum corrector's
+// inertia, pEqnFace.H)
+surfaceScalarField alphaPhic0("alphaPhi0", alphaPhic);
+
 Info<< "Creating turbulence model\n" << endl;
 autoPtr<PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>>
 turbulence
@@ -153,3 +157,26 @@ const bool couplingModelB
 // particles of the start time in it: the particles change alphac at the
 // beginning of every step, before d(alphac)/dt is first asked for
 alphac.oldTime();
+
+// PIMPLE/faceMomentum (system/fvSolution): the pressure corrector in face
+// momentum, for beds whose void fraction jumps from cell to cell (pEqnFace.H;
+// doc/physics.md 4.4). It takes the Euler time derivative.
+const bool faceMomentum
+(
+    pimple.dict().lookupOrDefault<Switch>("faceMomentum", false)
+);
+if (faceMomentum)
+{
+    const word ddtName("ddt(" + alphac.name() + ',' + U.name() + ')');
+    const word scheme(mesh.ddtScheme(ddtName));
+    if (scheme != "Euler")
+    {
+        FatalIOErrorInFunction(mesh.ddtScheme(ddtName))
+            << "PIMPLE/faceMomentum yes (system/fvSolution) needs the Euler "
+            << "time derivative for " << ddtName << " in system/fvSchemes, "
+            << "not " << scheme << ": set ddtSchemes/default Euler or "
+            << "faceMomentum no" << exit(FatalIOError);
+    }
+    Info<< "Pressure corrector in face momentum (PIMPLE/faceMomentum yes)\n"
+        << endl;
+}

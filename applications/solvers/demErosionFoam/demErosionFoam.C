@@ -31,6 +31,7 @@ Description
 #include "pimpleControl.H"
 #include "demCloud.H"
 #include "carrierChecks.H"
+#include "cellFaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +76,7 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         carrierTransport.correct();
+        alphaPhic0 = alphaPhic;
 
         if (cloud.valid())
         {
@@ -97,7 +99,14 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 carrierChecks::setStage("solving the pressure equation (p)");
-                #include "pEqn.H"
+                if (faceMomentum)
+                {
+                    #include "pEqnFace.H"
+                }
+                else
+                {
+                    #include "pEqn.H"
+                }
             }
 
             if (pimple.turbCorr())
