@@ -96,6 +96,13 @@ void fluidCoupling::beginStep()
     KUStep_.setSize(mesh_.nCells());
     KsumStep_ = Zero;
     KUStep_ = Zero;
+    if (cellMean())
+    {
+        offsetStep_.setSize(mesh_.nCells());
+        offsetStep_ = Zero;
+        massStep_.setSize(mesh_.nCells());
+        massStep_ = Zero;
+    }
     dragSum_ = Zero;
     nSubSteps_ = 0;
 }
@@ -120,6 +127,8 @@ void fluidCoupling::forces
     const volVectorField& gradp = gradp_();
     const bool meanDiameter = dSauter_.size() > 0;
     const scalar h = engine.timeStep();
+    const bool offsetCorrected = cellMean();
+    const scalarField& V = mesh_.V().field();
     const vector g
     (
         engine.gravity().x(), engine.gravity().y(), engine.gravity().z()
@@ -129,7 +138,11 @@ void fluidCoupling::forces
     {
         const label c = cells.cell(i);
         const point xi(x[i].x(), x[i].y(), x[i].z());
-        const vector& Uf = cells.gasVelocity(i, xi, frozen && frozen[i]);
+        const vector& Up = cells.gasVelocity(i, xi, frozen && frozen[i]);
+        const vector Uf
+        (
+            offsetCorrected ? cellMeanVelocity(c, Up, V[c]) : Up
+        );
         const vector vi(v[i].x(), v[i].y(), v[i].z());
         const vector slip = Uf - vi;
         const scalar d = 2*r[i];
@@ -172,9 +185,48 @@ void fluidCoupling::forces
             // field and implicit in U
             KsumStep_[c] += f*K;
             KUStep_[c] += f*K*(U_[c] - Uf + vi) + (1 - f)*Fother;
+            if (offsetCorrected)
+            {
+                offsetStep_[c] += f*K*(U_[c] - Up);
+                massStep_[c] += m;
+            }
         }
     }
     ++nSubSteps_;
+}
+
+
+bool fluidCoupling::cellMean() const
+{
+    return
+        settings_.coupled()
+     && settings_.interpolation == demSettings::interpolationScheme::cellPoint;
+}
+
+
+vector fluidCoupling::cellMeanVelocity
+(
+    const label c,
+    const vector& Up,
+    const scalar Vc
+) const
+{
+    // The cell's mean of U_c - U_p over the drag of its particles so far in
+    // this step, weighted by lambda = L/(1 + L), L the cell's mass loading
+    // (particle mass over gas mass): where the particles carry the gas of
+    // their cell (L >> 1) they see its velocity on average and keep their
+    // differences within it (the exchange of cell interpolation, so that the
+    // gas cannot outrun them); where the gas carries them (L << 1), the
+    // interpolated velocity (physics 4.2)
+    const scalar Ksum = KsumStep_[c];
+    if (Ksum <= 0)
+    {
+        return Up;
+    }
+    const scalar L =
+        massStep_[c]/((nSubSteps_ + 1)*rhoF_*max(alphac_[c], SMALL)*Vc);
+    const scalar lambda = L/(1 + L);
+    return Up + lambda*offsetStep_[c]/Ksum;
 }
 
 

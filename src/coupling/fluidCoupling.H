@@ -58,6 +58,11 @@ class fluidCoupling
         autoPtr<volVectorField> gradp_;
         scalarField KsumStep_;
         vectorField KUStep_;
+        //- Sum over the step of f K (U_c - U_p) of each cell, U_p the
+        //  interpolated gas velocity (cellPoint, coupled: the cell's offset)
+        vectorField offsetStep_;
+        //- Sum over the step of the particle mass of each cell (the same)
+        scalarField massStep_;
         vector dragSum_;
         label nSubSteps_;
 
@@ -68,6 +73,20 @@ class fluidCoupling
 
     //- Solid volume fraction of each cell, smoothed over smoothingLength
     void smooth(scalarField& solid) const;
+
+    //- Coupled with cellPoint interpolation: the particles' gas velocity
+    //  is corrected towards their cell's mean (cellMeanVelocity)
+    bool cellMean() const;
+
+    //- The gas velocity a particle of cell c sees: its interpolated Up
+    //  less lambda (from the cell's mass loading) times its cell's mean
+    //  offset from U_c so far
+    vector cellMeanVelocity
+    (
+        const label c,
+        const vector& Up,
+        const scalar Vc
+    ) const;
 
 public:
 
