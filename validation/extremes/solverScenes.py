@@ -215,35 +215,68 @@ def cmd_bedUmf(case, rho, mu):
     print("%.9g %.6g %.6g %.6g" % (0.5*(lo + hi), eps, H, W))
 
 
+def inletPressure(case):
+    """(t, inlet's area-averaged kinematic p) at every step (surfaceFieldValue)"""
+    out = []
+    path = os.path.join(case, "postProcessing/inletPressure/0/surfaceFieldValue.dat")
+    if not os.path.exists(path):
+        return out
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith("#") or not line.strip():
+                continue
+            t, v = line.split()[:2]
+            out.append((float(t), float(v)))
+    return out
+
+
+def particleMomentumZ(case, t, rho_p=2500.0):
+    U = fr.lagrangian(os.path.join(case, t, "lagrangian/demCloud/U"))
+    d = fr.lagrangian(os.path.join(case, t, "lagrangian/demCloud/d"))
+    return sum(rho_p*math.pi/6*di**3*u[2] for u, di in zip(U, d))
+
+
 def cmd_bedDp(scene, parameter, case, rho, mu, Us, regime, tol, tFrom, note):
     pos, d, eps, H, Vs, A = bed(case)
     rho, mu, Us, tol, tFrom = float(rho), float(mu), float(Us), float(tol), float(tFrom)
     W = Vs*(2500 - rho)*G/A
     L = 0.08   # the column's height
-    dps = []
-    for t in times(case, "p"):
-        if float(t) < tFrom - 1e-9:
-            continue
-        p = fr.patchValues(os.path.join(case, t, "p"), "inlet")
-        dps.append(rho*sum(p)/len(p) - rho*G*L)
-    if not dps:
-        row(scene, parameter, "-", "none", "-", "FAIL", "%s: no write time (log: %s/log)"
-            % (note, case))
+    series = [(t, rho*p - rho*G*L) for t, p in inletPressure(case) if t >= tFrom - 1e-9]
+    ts = [t for t in times(case) if float(t) >= tFrom - 1e-9]
+    if len(series) < 2 or len(ts) < 2:
+        row(scene, parameter, "-", "none", "-", "FAIL", "%s: no pressure series or write"
+            " times (log: %s/log)" % (note, case))
         return
+    # the mean over the window between the first and the last write time in it
+    t1, t2 = float(ts[0]), float(ts[-1])
+    dps = [x for t, x in series if t1 + 1e-9 < t <= t2 + 1e-9]
     mean = sum(dps)/len(dps)
     spread = max(dps) - min(dps)
     if regime == "fixed":
         expected = ergun(0, eps, d, rho, mu, Us)*H
         what = "Ergun at the packing's voidage %.4f over its height %.4g m" % (eps, H)
     else:
-        expected = W
-        what = "the bed's buoyant weight per area N V_p (rho_p - rho_f) g/A"
+        # momentum balance of the particles over the window: the pressure drop
+        # carries their buoyant weight and the change of their momentum
+        dP = particleMomentumZ(case, ts[-1]) - particleMomentumZ(case, ts[0])
+        expected = W + dP/((t2 - t1)*A)
+        what = ("the bed's buoyant weight per area N V_p (rho_p - rho_f) g/A = %.4g Pa plus"
+                " the change of the particles' momentum over the window per area and time"
+                " (%+.3g Pa)" % (W, expected - W))
     dv = (mean - expected)/expected
-    ok = abs(dv) <= tol and all(math.isfinite(x) for x in dps)
+    # the standard error of the mean from blocks of 10 steps: the pressure of
+    # a fluidised bed fluctuates, the reference holds for the time mean
+    B = 10
+    blocks = [sum(dps[i:i + B])/B for i in range(0, len(dps) - B + 1, B)]
+    se = (math.sqrt(sum((b - mean)**2 for b in blocks)/(len(blocks) - 1)/len(blocks))
+          if len(blocks) > 1 else float("inf"))
+    ok = (abs(mean - expected) <= tol*abs(expected) + 2*se
+          and all(math.isfinite(x) for x in dps))
     row(scene, parameter, num(expected), num(mean), "%+.4f" % dv, "ok" if ok else "FAIL",
-        "%s; bed pressure drop [Pa] rho_f (p_inlet - p_outlet) - rho_f g L; mean of %d write"
-        " times from t = %g s (range %.4g Pa); reference %s; tolerance %g"
-        % (note, len(dps), tFrom, spread, what, tol))
+        "%s; bed pressure drop [Pa] rho_f (p_inlet - p_outlet) - rho_f g L; mean of the %d"
+        " CFD steps from t = %g to %g s (range %.4g Pa; standard error of the mean %.3g Pa"
+        " from blocks of %d steps); reference %s; tolerance %g of it plus 2 standard errors"
+        % (note, len(dps), t1, t2, spread, se, B, what, tol))
 
 
 # ------------------------------------------------------------------- injection

@@ -202,7 +202,7 @@ scene_fluidisedBed()
         set_ "$c" constant/transportProperties rho 1.2
         set_ "$c" constant/transportProperties nu 1.5e-5
         sed -i "s/value           uniform (0 0 0);/value           uniform (0 0 $Us);/" "$c/0.orig/U"
-        set_ "$c" system/controlDict endTime 0.2
+        set_ "$c" system/controlDict endTime "$([ $k = 0.5 ] && echo 0.2 || echo 0.4)"
         set_ "$c" system/controlDict writeInterval 0.01
         prepare "$c"; run "$c"
         if [ $k = 0.5 ]; then
@@ -216,11 +216,15 @@ scene_fluidisedBed()
     c=$(newCase $s liquid_2)
     Us=$(py bedUmf "$here/cases/$s" 1000 0.01 | awk '{printf "%.6g", 2*$1}')
     sed -i "s/value           uniform (0 0 0);/value           uniform (0 0 $Us);/" "$c/0.orig/U"
-    set_ "$c" system/controlDict endTime 0.05
+    # the binned void fraction jumps when a centre crosses a face: in a liquid
+    # the displaced flow through the packed cells makes a pressure spike of
+    # some kPa; smoothingLength = dx spreads it (solverScenes.md)
+    set_ "$c" constant/demProperties coupling/smoothingLength 4e-3
+    set_ "$c" system/controlDict endTime 0.2
     set_ "$c" system/controlDict writeInterval 0.005
     prepare "$c"; run "$c"
-    py bedDp $s "liquid U=2 U_mf" "$c" 1000 0.01 "$Us" fluidised 0.03 0.025 \
-        "the same bed in a liquid (1000 kg/m3; 0.01 Pa s; density ratio 2.5) at superficial U $Us m/s"
+    py bedDp $s "liquid U=2 U_mf smoothingLength dx" "$c" 1000 0.01 "$Us" fluidised 0.03 0.05 \
+        "the same bed in a liquid (1000 kg/m3; 0.01 Pa s; density ratio 2.5) at superficial U $Us m/s; coupling/smoothingLength 4 mm (the cell)"
 }
 
 #------------------------------------------------------------------------------
