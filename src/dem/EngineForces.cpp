@@ -449,6 +449,7 @@ void Engine::addWallContact
     wc.forceNormal = fn;
     wc.forceTangential = cf.ft;
     wc.relVelocity = vrel;
+    wc.centreVelocity = vp - wpatch.velocity;
     wc.overlap = delta;
     wc.radius = rp;
     wc.mass = mp;

@@ -39,6 +39,11 @@ struct WallContact
     //  (translation + rotation - wall velocity), full vector.
     Vec3 relVelocity;
 
+    //- Velocity of the particle's centre relative to the wall [m/s]
+    //  (translation - wall velocity): the impact velocity of Finnie's model
+    //  as Finnie and its peers take it (erosion's FinnieVelocity::centre).
+    Vec3 centreVelocity;
+
     //- Overlap [m], particle radius [m] and mass [kg].
     double overlap;
     double radius;

@@ -143,8 +143,11 @@ void ErosionAccumulator::finnieAtStart
 )
 {
     ++impacts_[gface];
-    info.approachSpeed = c.relVelocity.norm();
-    info.impactAngle = impactAngle(c.relVelocity, c.normal);
+    const Eigen::Vector3d& u =
+        models_.finnieVelocity == FinnieVelocity::centre
+      ? c.centreVelocity : c.relVelocity;
+    info.approachSpeed = u.norm();
+    info.impactAngle = impactAngle(u, c.normal);
     if (models_.finnie)
     {
         const int pm = particleMaterial_ ? particleMaterial_(c) : 0;

@@ -60,11 +60,21 @@ struct PatchSpec
     int material = 0;                // index into the wall materials
 };
 
+//- The impact velocity of Finnie's model: the particle centre's velocity
+//  relative to the wall (Finnie 1960 and its peers, the default), or that of
+//  the contact point (translation and rotation, the velocity SIEM takes)
+enum class FinnieVelocity
+{
+    centre,
+    contactPoint
+};
+
 //- Which models run. A model that is off costs nothing.
 struct Models
 {
     bool siem = true;
     bool finnie = true;
+    FinnieVelocity finnieVelocity = FinnieVelocity::centre;
 };
 
 //- Whether the fields include the provisional share of live contacts.
@@ -84,7 +94,7 @@ struct Impingement
     double shearEnergy = 0.0;    // E_s = max(rawShearEnergy, 0) [J]
     double rawShearEnergy = 0.0; // sum of dE_s over the contact's life [J]
     double finnieEnergy = 0.0;   // E_Finnie at the start [J] (0 if Finnie off)
-    double approachSpeed = 0.0;  // |relVelocity| at the start [m/s]
+    double approachSpeed = 0.0;  // Finnie's impact speed at the start [m/s]
     double impactAngle = 0.0;    // from the wall surface [rad]
     double duration = 0.0;       // sum of dt over the observed steps [s]
     std::int64_t steps = 0;

@@ -15,8 +15,8 @@ namespace erosion {
 //  Throws erosion::Error if mu < 0 or alpha is outside [0, pi/2].
 double finnieF(double alpha, double mu);
 
-//- Angle [rad] between the approach velocity vRel of the contact point (particle
-//  relative to the wall) and the wall surface with unit normal n pointing from the
+//- Angle [rad] between the approach velocity vRel (the particle's centre relative
+//  to the wall, or its contact point: erosion::FinnieVelocity) and the wall surface with unit normal n pointing from the
 //  wall towards the particle. A contact point that does not approach the wall
 //  (vRel . n >= 0, e.g. a particle sliding onto the wall) gives 0.
 double impactAngle(const Eigen::Vector3d& vRel, const Eigen::Vector3d& n);

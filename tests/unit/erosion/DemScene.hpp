@@ -52,6 +52,8 @@ struct ImpactCase
     double radius = 1e-3;     // [m]
     double mu = 0.3;
     double e = 0.9;
+    Vec3 spin = Vec3::Zero();  // angular velocity at the start [rad/s]
+    erosion::FinnieVelocity finnieVelocity = erosion::FinnieVelocity::centre;
     int stepsPerContact = 100;
     // particle: glass-like; wall: steel
     double Ep = 63e9, nup = 0.23, rhop = 2500;
@@ -96,7 +98,9 @@ inline ImpactResult runImpact(const ImpactCase& c)
     erosion::PatchSpec ps;
     ps.name = "wall";
     ps.faceAreas = areas;
-    erosion::ErosionAccumulator acc({ps}, {steel}, fr);
+    erosion::Models models;
+    models.finnieVelocity = c.finnieVelocity;
+    erosion::ErosionAccumulator acc({ps}, {steel}, fr, models);
     ImpactResult r;
     acc.setImpingementSink([&r](const erosion::Impingement& i)
     {
@@ -117,6 +121,7 @@ inline ImpactResult runImpact(const ImpactCase& c)
     // start one step's travel above the wall, off the quad corners
     const Vec3 x0(-0.013, 0.021, c.radius + 0.5*vn*dt);
     eng.insertParticle(x0, c.radius, part, Vec3(vt, 0.0, -vn));
+    eng.setAngularVelocity(0, c.spin);
     // at least stepsPerContact steps, and within the engine's own limits (Rayleigh)
     eng.setTimeStep(std::min(dt, eng.stableTimeStep().dt));
 

@@ -32,6 +32,7 @@ inline dem::WallContact record
     c.forceNormal = normal;
     c.forceTangential = forceTangential;
     c.relVelocity = relVelocity;
+    c.centreVelocity = relVelocity;   // no spin
     c.overlap = 0.0;
     c.radius = radius;
     c.mass = mass;

@@ -66,6 +66,60 @@ TEST(SiemDem, GrossSlidingImpactMatchesRigidBody)
 
 // Speed and size do not change the ratio (Hertz scaling): same case at 5 and 60 m/s,
 // 0.5 and 2 mm radius, within the 2 % of the test above.
+// Finnie's impact velocity (physics 2): by default the centre's, as Finnie and its
+// peers take it, whatever the particle's spin: E_Finnie of a sphere hitting at 20
+// degrees with topspin, backspin or none is finnieEnergy(m, |v|, 20 deg, mu) of
+// its centre, to round-off (nothing acts on it before the contact). With
+// `contactPoint` it takes the contact point's velocity v - a w x n of the first
+// contact step (a = R - delta/2: within 1e-3 of a = R, relative to the centre's
+// E_Finnie); a spin of w R = v_t doubles the tangential speed there (E_Finnie 2.62
+// times the centre's), one of w R = -v_t cancels it (a head-on impact: 0).
+TEST(SiemDem, FinnieImpactVelocityCentreOrContactPoint)
+{
+    for (double spinRatio : {-1.0, 0.0, 1.0})
+    {
+        for (auto fv : {erosion::FinnieVelocity::centre,
+                        erosion::FinnieVelocity::contactPoint})
+        {
+            ImpactCase c;
+            c.angleDeg = 20;
+            c.speed = 10;
+            c.e = 0.9;
+            c.mu = 0.3;
+            const double a = c.angleDeg*pi/180.0;
+            const double vn = c.speed*std::sin(a), vt = c.speed*std::cos(a);
+            // w about y: w x z = (w_y, 0, 0); the contact point moves at
+            // vt - R w_y along x: w_y = -spinRatio vt/R doubles it at 1
+            c.spin = Vec3(0.0, -spinRatio*vt/c.radius, 0.0);
+            c.finnieVelocity = fv;
+            const ImpactResult r = runImpact(c);
+            double expected;
+            if (fv == erosion::FinnieVelocity::centre)
+            {
+                expected = erosion::finnieEnergy(r.mass, c.speed, a, c.mu);
+                EXPECT_NEAR(r.finnieEnergy/expected, 1.0, 1e-12) << "spin " << spinRatio;
+            }
+            else
+            {
+                const double ut = vt*(1 + spinRatio);
+                expected = erosion::finnieEnergy
+                (
+                    r.mass, std::hypot(ut, vn), std::atan2(vn, std::abs(ut)), c.mu
+                );
+                // against the centre's E_Finnie as the scale (the contact
+                // point of w R = -v_t hits head-on: E_Finnie = 0)
+                const double scale = erosion::finnieEnergy(r.mass, c.speed, a, c.mu);
+                EXPECT_NEAR(r.finnieEnergy, expected, 1e-3*scale) << "spin " << spinRatio;
+            }
+            std::printf("  Finnie %s, spin w R/v_t = %+.0f: E_Finnie %.6e J, expected"
+                " %.6e\n",
+                fv == erosion::FinnieVelocity::centre ? "centre      " : "contactPoint",
+                spinRatio, r.finnieEnergy, expected);
+            EXPECT_EQ(r.impingements, 1);
+        }
+    }
+}
+
 TEST(SiemDem, RatioIndependentOfSpeedAndSize)
 {
     for (const double v : {5.0, 60.0})

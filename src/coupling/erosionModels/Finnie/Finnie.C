@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "Finnie.H"
+#include "checkedDictionary.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -16,17 +17,32 @@ namespace erosionModels
 }
 
 
+const Foam::Enum<::erosion::FinnieVelocity>
+Foam::erosionModels::Finnie::velocityNames
+({
+    {::erosion::FinnieVelocity::centre, "centre"},
+    {::erosion::FinnieVelocity::contactPoint, "contactPoint"},
+});
+
+
 Foam::erosionModels::Finnie::Finnie(const dictionary& coeffs)
 :
-    erosionModel(coeffs)
+    erosionModel(coeffs),
+    velocity_(::erosion::FinnieVelocity::centre)
 {
-    checkNoCoefficients(coeffs, typeName);
+    checkedDictionary::checkKeywords(coeffs, {"impactVelocity"});
+    velocity_ = checkedDictionary::getEnum
+    (
+        coeffs, "impactVelocity", velocityNames,
+        ::erosion::FinnieVelocity::centre
+    );
 }
 
 
 void Foam::erosionModels::Finnie::enable(::erosion::Models& models) const
 {
     models.finnie = true;
+    models.finnieVelocity = velocity_;
 }
 
 

@@ -7,8 +7,18 @@ Class
 
 Description
     Finnie's first-impact model (doc/physics.md, section 2), evaluated at the
-    step a particle-wall contact starts. No coefficients (the plastic flow
-    pressure belongs to the wall material, K = 1/mu to the material pair).
+    step a particle-wall contact starts. The plastic flow pressure belongs to
+    the wall material, K = 1/mu to the material pair; one optional entry:
+
+    \verbatim
+    Finnie
+    {
+        impactVelocity  centre;   // centre (default): the particle's velocity
+                                  // relative to the wall, as Finnie and its
+                                  // peers take it; contactPoint: the contact
+                                  // point's, spin included
+    }
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,6 +26,7 @@ Description
 #define erosionModels_Finnie_H
 
 #include "erosionModel.H"
+#include "Enum.H"
 
 namespace Foam
 {
@@ -26,9 +37,14 @@ class Finnie
 :
     public erosionModel
 {
+    ::erosion::FinnieVelocity velocity_;
+
 public:
 
     TypeName("Finnie");
+
+    //- The names of erosion::FinnieVelocity
+    static const Enum<::erosion::FinnieVelocity> velocityNames;
 
     explicit Finnie(const dictionary& coeffs);
 
