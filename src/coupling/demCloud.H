@@ -130,6 +130,12 @@ public:
         {
             return settings_.couplingSettings().formulation;
         }
+
+        //- False for a one-way run on a frozen carrier (coupling/solveCarrier)
+        bool solveCarrier() const
+        {
+            return settings_.couplingSettings().solveCarrier;
+        }
         label nParticles() const { return label(engine_.ownedCount()); }
 
         //- Largest particle Courant number |v| dt_CFD/dx of the last CFD

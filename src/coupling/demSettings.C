@@ -160,7 +160,8 @@ void demSettings::readCoupling()
         {
             "mode", "formulation", "particleCollisions", "drag",
             "pressureGradientForce", "alphaMin", "interpolation",
-            "interpolationUpdate", "smoothingLength", s.drag + "Coeffs"
+            "interpolationUpdate", "smoothingLength", "solveCarrier",
+            s.drag + "Coeffs"
         }
     );
     s.mode = cd::getEnum(c, "mode", couplingModeNames, s.mode);
@@ -183,6 +184,16 @@ void demSettings::readCoupling()
     );
     s.smoothingLength =
         cd::getScalar(c, "smoothingLength", cd::nonNegative(), 0);
+    s.solveCarrier = c.getOrDefault<bool>("solveCarrier", true);
+    if (!s.solveCarrier && s.coupled())
+    {
+        FatalIOErrorInFunction(c)
+            << "coupling/solveCarrier off in " << c.name() << " keeps the gas "
+            << "fields of the start time, which only one-way coupling allows "
+            << "(mode " << couplingModeNames[s.mode] << " here)" << nl
+            << "    set mode oneWay, or solveCarrier on (the default)"
+            << exit(FatalIOError);
+    }
 }
 
 

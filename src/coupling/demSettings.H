@@ -69,6 +69,9 @@ public:
         scalar interpolationUpdate = 0.05;
         //- Length over which the void fraction is smoothed [m] (0: off)
         scalar smoothingLength = 0;
+        //- One-way only: solve the carrier (on) or keep the gas fields of the
+        //  start time (off: a frozen, e.g. converged steady, flow)
+        bool solveCarrier = true;
 
         bool coupled() const { return mode != couplingMode::oneWay; }
     };

@@ -158,6 +158,16 @@ const bool couplingModelB
 // beginning of every step, before d(alphac)/dt is first asked for
 alphac.oldTime();
 
+// coupling/solveCarrier off (one-way): the gas fields of the start time are
+// kept, the carrier is not solved (doc/demProperties.md)
+const bool solveCarrier(!cloud.valid() || cloud->solveCarrier());
+if (!solveCarrier)
+{
+    Info<< "Carrier frozen (coupling/solveCarrier off): U, p and the "
+        << "turbulence of time " << runTime.timeName() << " are kept\n"
+        << endl;
+}
+
 // PIMPLE/faceMomentum (system/fvSolution): the pressure corrector in face
 // momentum, for beds whose void fraction jumps from cell to cell (pEqnFace.H;
 // doc/physics.md 4.4). It takes the Euler time derivative.

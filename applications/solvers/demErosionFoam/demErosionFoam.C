@@ -75,7 +75,10 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        carrierTransport.correct();
+        if (solveCarrier)
+        {
+            carrierTransport.correct();
+        }
         alphaPhic0 = alphaPhic;
 
         if (cloud.valid())
@@ -86,8 +89,9 @@ int main(int argc, char *argv[])
             alphaPhic = alphacf*phi;
         }
 
-        // --- Pressure-velocity PIMPLE corrector loop
-        while (pimple.loop())
+        // --- Pressure-velocity PIMPLE corrector loop (none on a frozen
+        // carrier: coupling/solveCarrier off)
+        while (solveCarrier && pimple.loop())
         {
             carrierChecks::setStage
             (
