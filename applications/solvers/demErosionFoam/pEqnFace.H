@@ -15,7 +15,8 @@
 // are not coupled take their cell's coefficients (cellFaces.H): the inlet's
 // fixedFluxPressure then carries the drag of the half cell above it. The cell
 // velocity is rebuilt from the superficial face fluxes, U = reconstruct(F)/alpha,
-// so that the drag on the particles follows the flux that continuity keeps.
+// so that the drag on the particles follows the flux that continuity keeps
+// (fluxVelocity, cellFaces.H: the least-squares fit of the fluxes).
 {
     const dimensionedScalar dt(runTime.deltaT());
 
@@ -90,7 +91,8 @@
 
     alphaPhic = F;
     phi = F/alphacf;
-    U = fvc::reconstruct(F)/alphac;
+    U.primitiveFieldRef() =
+        fluxVelocity(F)().primitiveField()/alphac.primitiveField();
     U.correctBoundaryConditions();
 }
 
