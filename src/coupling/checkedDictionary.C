@@ -126,6 +126,21 @@ word getChoice(const dictionary& dict, const word& key, const wordList& choices)
 }
 
 
+word spelling(const dictionary& dict, const word& key, const word& alias)
+{
+    const bool k = dict.found(key, keyType::LITERAL);
+    const bool a = dict.found(alias, keyType::LITERAL);
+    if (k && a)
+    {
+        FatalIOErrorInFunction(dict)
+            << dict.name() << " gives both " << key << " and " << alias
+            << ", two spellings of one entry" << nl
+            << "    keep one of them" << nl << exit(FatalIOError);
+    }
+    return a ? alias : key;
+}
+
+
 void unknownWord
 (
     const dictionary& dict, const word& key, const word& w,

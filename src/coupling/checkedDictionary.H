@@ -90,6 +90,11 @@ void unknownWord
     const wordList& allowed
 );
 
+//- The spelling of a keyword that dict holds, key or its alias (key when
+//  neither, so that a missing entry is reported under key): both stop the
+//  run naming the file and the two
+word spelling(const dictionary& dict, const word& key, const word& alias);
+
 //- A mandatory sub-dictionary (the error names it when it is missing)
 const dictionary& subDict(const dictionary& dict, const word& key);
 

@@ -202,7 +202,10 @@ dem::Material demSettings::material(const word& name, const dictionary& d)
     dem::Material m;
     m.name = name;
     m.youngsModulus = cd::getScalar(d, "youngsModulus", cd::positive());
-    m.poissonRatio = cd::getScalar(d, "poissonRatio", cd::halfOpen(0, 0.5));
+    m.poissonRatio = cd::getScalar
+    (
+        d, cd::spelling(d, "poissonRatio", "poissonsRatio"), cd::halfOpen(0, 0.5)
+    );
     m.density = cd::getScalar(d, "density", cd::positive());
     return m;
 }
@@ -237,7 +240,8 @@ void demSettings::readMaterials()
         }
         cd::checkKeywords
         (
-            e.dict(), {"youngsModulus", "poissonRatio", "density"}
+            e.dict(),
+            {"youngsModulus", "poissonRatio", "poissonsRatio", "density"}
         );
         addMaterial(e.keyword(), material(e.keyword(), e.dict()));
         particleMaterials_.append(e.keyword());
@@ -263,7 +267,7 @@ void demSettings::readMaterials()
         (
             d,
             {
-                "youngsModulus", "poissonRatio", "density",
+                "youngsModulus", "poissonRatio", "poissonsRatio", "density",
                 "plasticFlowPressure", "lambda"
             }
         );

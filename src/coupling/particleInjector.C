@@ -3,6 +3,7 @@
     License: GNU General Public License v3 or later (see COPYING).
 \*---------------------------------------------------------------------------*/
 
+#include "Constant.H"
 #include "particleInjector.H"
 #include "checkedDictionary.H"
 #include "IFstream.H"
@@ -115,7 +116,9 @@ patchInjector::patchInjector
         unsigned(dict.getOrDefault<label>("seed", 1))
     ),
     patch_(-1),
-    massFlowRate_(0),
+    massFlowRate_(nullptr),
+    share_(1),
+    flows_(true),
     start_(0),
     duration_(0),
     sizes_(sizeDistribution::New(cd::subDict(dict, "sizeDistribution"))),
@@ -128,7 +131,8 @@ patchInjector::patchInjector
     (
         dict,
         {
-            "type", "patch", "material", "massFlowRate", "start", "duration",
+            "type", "patch", "material", "massFlowRate", "start", "SOI",
+            "duration",
             "sizeDistribution", "velocity", "seed"
         }
     );
@@ -144,8 +148,25 @@ patchInjector::patchInjector
             << flatOutput(mesh.boundaryMesh().names()) << nl
             << exit(FatalIOError);
     }
-    massFlowRate_ = cd::getScalar(dict, "massFlowRate", cd::nonNegative());
-    start_ = cd::getScalar(dict, "start", cd::nonNegative(), 0);
+    // A number (a constant rate) or any of OpenFOAM's Function1 forms of
+    // time: 'table ((t0 r0) (t1 r1) ...)', 'constant r', ...
+    massFlowRate_ = Function1<scalar>::New("massFlowRate", dict);
+    if (isA<Function1Types::Constant<scalar>>(massFlowRate_()))
+    {
+        const scalar r = massFlowRate_->value(0);
+        if (!(r >= 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "massFlowRate = " << r << " in " << dict.name()
+                << " is outside its range [0, inf) kg/s" << nl
+                << exit(FatalIOError);
+        }
+        flows_ = r > 0;
+    }
+    start_ = cd::getScalar
+    (
+        dict, cd::spelling(dict, "start", "SOI"), cd::nonNegative(), 0
+    );
     duration_ = cd::getScalar(dict, "duration", cd::positive(), GREAT);
 
     // velocity: 'fluid' or a vector
@@ -178,13 +199,13 @@ patchInjector::patchInjector
             << "Patch '" << patchName << "' has no area to inject through ("
             << dict.name() << ")" << exit(FatalIOError);
     }
-    massFlowRate_ *= a/aTotal;
+    share_ = a/aTotal;
 }
 
 
 scalar patchInjector::maxSpeedToCome(const volVectorField& U) const
 {
-    if (!(massFlowRate_ > 0))
+    if (!flows_)
     {
         return 0;
     }
@@ -209,11 +230,20 @@ void patchInjector::inject
     // Overlap of [t, t + dt] with the injection window
     const scalar t0 = max(t, start_);
     const scalar t1 = min(t + dt, start_ + duration_);
-    if (t1 <= t0 || massFlowRate_ <= 0 || cumulativeArea_.empty())
+    if (t1 <= t0 || !flows_ || cumulativeArea_.empty())
     {
         return;
     }
-    carry_ += massFlowRate_*(t1 - t0);
+    const scalar mass = massFlowRate_->integrate(t0, t1);
+    if (!(mass >= 0))
+    {
+        FatalErrorInFunction
+            << "Injector " << name() << ": massFlowRate integrates to " << mass
+            << " kg from t = " << t0 << " to " << t1 << " s; a mass flow rate"
+            << " is in [0, inf) kg/s: correct its table in"
+            << " constant/demProperties" << nl << exit(FatalError);
+    }
+    carry_ += share_*mass;
 
     const vectorField& Uw = U.boundaryField()[patch_];
     const scalar pi = constant::mathematical::pi;

@@ -55,6 +55,7 @@ Description
 #ifndef particleInjector_H
 #define particleInjector_H
 
+#include "Function1.H"
 #include "fvCFD.H"
 #include "runTimeSelectionTables.H"
 #include "sizeDistribution.H"
@@ -190,7 +191,13 @@ class patchInjector
     public particleInjector
 {
     label patch_;
-    scalar massFlowRate_;    //!< of this processor's share of the patch
+    //- The patch's mass flow rate [kg/s], a Function1 of time (a constant
+    //  or a table, OpenFOAM's forms)
+    autoPtr<Function1<scalar>> massFlowRate_;
+    //- This processor's share of the patch's area
+    scalar share_;
+    //- False for a constant rate of 0 (the injector never injects)
+    bool flows_;
     scalar start_;
     scalar duration_;
     autoPtr<sizeDistribution> sizes_;
@@ -230,7 +237,7 @@ public:
 
     virtual scalar minDiameterToCome() const
     {
-        return massFlowRate_ > 0 ? sizes_->minDiameter() : 0;
+        return flows_ ? sizes_->minDiameter() : 0;
     }
 
     virtual scalar maxSpeedToCome(const volVectorField& U) const;
