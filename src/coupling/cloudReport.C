@@ -137,6 +137,30 @@ void cloudReport::writeTotals
 }
 
 
+void cloudReport::logPace(const Time& runTime)
+{
+    const auto now = std::chrono::steady_clock::now();
+    if (paceTime0_ < 0)
+    {
+        // the first step: the pace is measured from here
+        paceWall0_ = now;
+        paceTime0_ = runTime.value();
+        return;
+    }
+    scalar wall = std::chrono::duration<double>(now - paceWall0_).count();
+    reduce(wall, maxOp<scalar>());
+    const scalar done = runTime.value() - paceTime0_;
+    if (!(wall > 0) || !(done > 0))
+    {
+        return;
+    }
+    const scalar pace = done/wall;
+    const scalar left = max(runTime.endTime().value() - runTime.value(), 0);
+    Info<< "demCloud: pace " << pace << " s simulated per wall-clock s, end in "
+        << left/pace << " s (at the pace of the run so far)" << endl;
+}
+
+
 void cloudReport::logStep
 (
     const dem::Engine& engine,

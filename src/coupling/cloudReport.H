@@ -26,12 +26,17 @@ Description
 #include "dem/Engine.hpp"
 
 #include <array>
+#include <chrono>
 
 namespace Foam
 {
 
 class cloudReport
 {
+    //- Wall clock and simulated time at the first logPace (the pace's start)
+    std::chrono::steady_clock::time_point paceWall0_;
+    scalar paceTime0_ = -1;
+
 public:
 
     //- Particles and mass in and out (kept in the restart state)
@@ -103,6 +108,11 @@ public:
             bool coupled,
             scalar particleCourant
         ) const;
+
+        //- The run's pace: simulated seconds per wall-clock second since the
+        //  first call (the first CFD step), and the wall-clock time to the end
+        //  at that pace (collective: the master's clock)
+        void logPace(const Time& runTime);
 
         //- Per-processor particles and halo sizes (collective)
         void reportBalance

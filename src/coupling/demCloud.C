@@ -321,6 +321,7 @@ void demCloud::evolveSteps()
             engine_, nSub, h, *erosion_, m, fluid_,
             settings_.couplingSettings().coupled(), courant_
         );
+        report_.logPace(runTime);
     }
 }
 
