@@ -234,7 +234,14 @@ void patchInjector::inject
     {
         return;
     }
-    const scalar mass = massFlowRate_->integrate(t0, t1);
+    // Round-off where a table reaches 0 is not a negative rate
+    const scalar roundOff = 1e-9*(t1 - t0)
+       *max(mag(massFlowRate_->value(t0)), mag(massFlowRate_->value(t1)));
+    scalar mass = massFlowRate_->integrate(t0, t1);
+    if (mass < 0 && mass >= -roundOff)
+    {
+        mass = 0;
+    }
     if (!(mass >= 0))
     {
         FatalErrorInFunction
