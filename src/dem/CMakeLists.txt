@@ -8,6 +8,8 @@ add_library(demEngine STATIC
   EngineParticles.cpp
   EngineNeighbours.cpp
   EngineForces.cpp
+  EngineMultirate.cpp
+  Clearance.cpp
   Restart.cpp
 )
 target_include_directories(demEngine PUBLIC ${PROJECT_SOURCE_DIR}/src)

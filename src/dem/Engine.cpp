@@ -168,6 +168,7 @@ void Engine::step()
 
 void Engine::run(long n)
 {
+    if (mr_.active) fail("step/run: a multirate block is running (multirateStep until endMultirate)");
     ensureReady();
     if (n <= 0) return;
     integrate<Stage::KickDrift>();

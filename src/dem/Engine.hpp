@@ -20,6 +20,7 @@
 //   for (...) { eng.externalForces()[i] = ...; eng.step(); }
 #pragma once
 
+#include "dem/Clearance.hpp"
 #include "dem/ContactLaws.hpp"
 #include "dem/Error.hpp"
 #include "dem/Materials.hpp"
@@ -63,6 +64,7 @@ struct EngineSettings
         std::string maxOverlapRatio = "EngineSettings::maxOverlapRatio";
         std::string warnOnly = "TimeStepRules::warnOnly";
         std::string impactSpeed = "TimeStepRules::impactSpeed";
+        std::string multirate = "Engine::beginMultirate";
     };
     SettingNames names;
         //- Sort the particles by cell at every neighbour-list rebuild.
@@ -80,6 +82,20 @@ struct RandomInsertion
     Vec3 velocity = Vec3::Zero();
     std::uint64_t seed = 1;
     int maxAttemptsPerParticle = 1000;
+};
+
+//- What a block of multirate steps needs to know (Engine::beginMultirate).
+struct MultirateBlock
+{
+    //- No particle moves faster than this during the block [m/s] (checked at
+    //  every step of every particle; a faster one stops the run).
+    double speedBound = 0;
+    //- How far clearances are looked for [m] (> 0): the largest distance one
+    //  long step may use. Larger: longer steps, costlier queries.
+    double range = 0;
+    //- The largest radius of the particles that may appear during the block
+    //  [m] at the foreign surfaces (setForeignSurfaces).
+    double newcomerRadius = 0;
 };
 
 //- Tangential history of one particle-particle contact (restart, tests).
@@ -283,6 +299,72 @@ public:
     double time() const { return time_; }
     long stepCount() const { return stepCount_; }
 
+    // ----------------------------------------------- multirate stepping --
+    //
+    // A block of nFine steps of timeStep() in which each particle takes the
+    // step its situation needs (physics 1.8). A particle that cannot touch a
+    // wall or another particle within 2^k fine steps (k >= 1, its steps
+    // aligned to multiples of 2^k) advances by them at once under its
+    // external force and gravity, a velocity-Verlet step of that length: it
+    // coasts. A particle within reach of a contact takes the fine step with
+    // the contact forces, exactly as step() does, so every contact is entered
+    // and resolved at the fine step. Whether it can touch is decided from
+    // lower bounds of its distance to the walls (exact up to range), to the
+    // other particles (a snapshot of them, every particle moving at most at
+    // MultirateBlock::speedBound) and to the foreign surfaces, where
+    // particles may appear during the block (injection patches, processor
+    // boundaries). Walls must be fixed. Particles inserted during a block
+    // must appear at a foreign surface; they are due at once. The caller
+    // drives each fine step:
+    //
+    //   eng.beginMultirate(nFine, block);
+    //   for (long s = 0; s < nFine; ++s)
+    //   {
+    //       if (!eng.multirateIdle())
+    //       {
+    //           // the forces of the due particles for their own steps, until
+    //           // every step is within its clearance
+    //           for (auto* due = &eng.multiratePlan(); !due->empty(); due = &eng.multirateCheck())
+    //               for (i : *due) eng.externalForces()[i] = force over eng.multirateSteps(i)*dt;
+    //       }
+    //       eng.multirateStep();   // eng.multirateMoved(): the particles that moved
+    //   }
+    //   eng.endMultirate();
+
+    //- The surfaces where particles may appear during a block (triangles).
+    void setForeignSurfaces(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<Vec3>& c);
+    void beginMultirate(long nFine, const MultirateBlock& block);
+    //- No particle is due at this fine step: multirateStep() advances the time only.
+    bool multirateIdle() const;
+    //- The particles due at this fine step; multirateSteps(i): the fine
+    //  steps of particle i's step, which its external force is for.
+    const std::vector<std::int32_t>& multiratePlan();
+    int multirateSteps(std::size_t i) const { return (*mr_.steps)[i]; }
+    //- After the forces of the due particles are set: the particles whose
+    //  step reached beyond its clearance with them, now shorter (their forces
+    //  are needed again); empty when every step is clear.
+    const std::vector<std::int32_t>& multirateCheck();
+    void multirateStep();
+    //- The particles that moved in the last multirateStep().
+    const std::vector<std::int32_t>& multirateMoved() const { return mr_.due; }
+    //- Particle i took the fine step in the last multirateStep().
+    bool multirateFine(std::size_t i) const { return mr_.active && (*mr_.steps)[i] == 1 && (*mr_.next)[i] == mr_.s; }
+    void endMultirate();
+    bool multirateActive() const { return mr_.active; }
+    //- The limits of particle i's long steps: how far it may move in one
+    //  [m] and how long one may be [s] (the caller's accuracy: the gas
+    //  velocity it samples, its drag response time). Only during a block.
+    void setMultirateLimits(std::size_t i, double maxDistance, double maxTime)
+    {
+        if (!mr_.active) return;
+        (*mr_.maxDist)[i] = static_cast<float>(maxDistance);
+        (*mr_.maxTime)[i] = static_cast<float>(maxTime);
+    }
+    //- Particle-steps taken in blocks so far (a coasting step counts one).
+    long multirateParticleSteps() const { return mr_.particleSteps; }
+    //- The share of the owned particles that touched something in the last step.
+    double contactShare() const;
+
     // --------------------------------------------------- wall contacts --
 
     //- All particle-wall contacts after the force computation of the last step.
@@ -349,7 +431,8 @@ private:
     enum class Stage { KickDrift, Kick, KickKickDrift };
     template<Stage S> void integrate();
     void computeForces(double dtHistory, bool commitWalls);
-    void pairForces(double dtHistory);
+    //- set: only these particles' pairs ({particle, its first list entry}; multirate)
+    void pairForces(double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set = nullptr);
     void wallForces(double dtHistory, bool commitWalls);
     void touchingTriangles(std::int32_t p, std::size_t k0, std::size_t k1,
                            std::vector<Candidate>& cands) const;
@@ -433,6 +516,55 @@ private:
     // Ghosts.
     std::size_t nOwned_ = 0;
     std::function<void()> beforeForces_;
+
+    // Multirate stepping (EngineMultirate.cpp).
+    struct Multirate
+    {
+        bool active = false;
+        bool planned = false;
+        bool newcomers = false;
+        bool partial = false;      //!< the lists hold the fine particles only (rebuildFine)
+        bool bucketsValid = false; //!< buckets hold every owned particle's index (no removal since)
+        std::size_t ownedAtPlan = 0;
+        std::vector<std::vector<std::int32_t>> buckets;   //!< per fine step: the particles due then
+        long nFine = 0, s = 0;
+        long snapEvery = 1, snapStep = 0;
+        std::int32_t snapEpoch = 0;
+        long particleSteps = 0;
+        MultirateBlock block;
+        double builtCap = 0;
+        TriangleClearance walls, foreign;
+        std::vector<Vec3> foreignA, foreignB, foreignC;
+        bool foreignBuilt = false;
+        SphereSnapshot snapshot;
+        std::vector<std::int32_t> due, again;
+        std::vector<std::array<std::int32_t, 2>> listedFirst;   //!< rebuildFine's particles, first entries
+        std::vector<Vec3> centreScratch;
+        std::vector<double> radiusScratch;
+        // Per particle (registered arrays, made at the first block).
+        ParticleArray<std::int32_t>* next = nullptr;   //!< fine step its next step starts at (-1: new)
+        ParticleArray<std::int32_t>* steps = nullptr;  //!< fine steps of its current step
+        ParticleArray<std::int32_t>* epoch = nullptr;  //!< snapshot of its cached pair gap
+        ParticleArray<double>* path = nullptr;         //!< distance moved in the block (bound)
+        //- Clearances (centre distance - radius) and the path when found
+        ParticleArray<std::array<double, 3>>* clear = nullptr;
+        ParticleArray<std::array<double, 3>>* pathAt = nullptr;
+        ParticleArray<double>* claim = nullptr;        //!< reach of its current step
+        ParticleArray<Vec3>* claimCentre = nullptr;    //!< its position at the step's start
+        ParticleArray<std::uint8_t>* listed = nullptr; //!< in the neighbour and wall lists
+        ParticleArray<float>* maxDist = nullptr;       //!< caller's limits
+        ParticleArray<float>* maxTime = nullptr;
+    };
+    Multirate mr_;
+    bool clearOf(std::size_t i, double reach, double H);
+    //- Clearance k (0 walls, 1 foreign surfaces, 2 particles) of particle i afresh
+    void queryClearance(std::size_t i, int k);
+    void refreshSnapshot();
+    //- The neighbour and wall lists of the fine particles alone (few: pairs
+    //  by brute force, walls from the clearance grid)
+    void rebuildFine(const std::vector<std::int32_t>& fine);
+    int chooseSteps(std::size_t i, int kMax, double accel);
+    [[noreturn]] void speedTrouble(std::size_t i) const;
 };
 
 template<class T>

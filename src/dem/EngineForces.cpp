@@ -34,7 +34,7 @@ void Engine::computeForces(double dtHistory, bool commitWalls)
     wallForces(dtHistory, commitWalls);
 }
 
-void Engine::pairForces(double dtHistory)
+void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set)
 {
     const std::size_t n = x_.size();
     const int nm = materials_.size();
@@ -52,11 +52,11 @@ void Engine::pairForces(double dtHistory)
     const double maxOvl = settings_.maxOverlapRatio;
     const double dt = dt_;
 
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    // The pairs of particle i, list entries k to k + cnt[i]
+    const auto pairsOf = [&](std::size_t i, std::size_t k)
     {
         const std::size_t end = k + cnt[i];
-        if (k == end) continue;
+        if (k == end) return;
         const Vec3 xi = x[i], vi = v[i], wi = w[i];
         const double ri = r[i], imi = im[i];
         const contact::PairCoefficients* rowTab = tab + static_cast<std::size_t>(mat[i])*nm;
@@ -114,6 +114,18 @@ void Engine::pairForces(double dtHistory)
         }
         f[i] += fi;
         t[i] += ti;
+    };
+    if (set)
+    {
+        // Multirate: the fine particles' lists alone (particle, first entry)
+        for (const auto& e : *set) pairsOf(static_cast<std::size_t>(e[0]), static_cast<std::size_t>(e[1]));
+        return;
+    }
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        pairsOf(i, k);
+        k += cnt[i];
     }
 }
 

@@ -120,7 +120,8 @@ void Engine::rebuild()
     if (x_.capacity() > np + np/4 + 64)
         forEachParticleArray(*this, [](auto&& a) { a.shrinkToFit(); });
     // (ghosts keep their order: their owners send their motion in it)
-    const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np;
+    // (nor during a multirate block: its callers hold the indices of the step)
+    const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np && !mr_.active;
     if (sorted) sortParticles(grid);
 
     // Cell ranges of the (now sorted) particles; unsorted: a cell-ordered index.

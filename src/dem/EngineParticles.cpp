@@ -42,6 +42,7 @@ std::size_t Engine::appendOwned()
     }
     forEachParticleArray(*this, [i](auto&& a) { a.resetEntry(i); });
     ++nOwned_;
+    if (mr_.active) mr_.newcomers = true;   // due at once
     return i;
 }
 
@@ -186,6 +187,7 @@ std::vector<std::int64_t> Engine::insertRandom(const RandomInsertion& s)
 
 void Engine::removeParticles(std::vector<std::int32_t> indices)
 {
+    mr_.bucketsValid = false;   // indices change
     std::sort(indices.begin(), indices.end());
     indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
     if (indices.empty()) return;

@@ -257,6 +257,14 @@ void Engine::load(std::istream& is)
     e.reorderHook_ = reorderHook_;
     e.sortKey_ = sortKey_;
     e.arrays_ = std::move(arrays_);
+    // Multirate: the foreign surfaces and the registered arrays stay; the
+    // wall grid is built again for the loaded walls
+    e.mr_ = std::move(mr_);
+    e.mr_.active = false;
+    e.mr_.planned = false;
+    e.mr_.partial = false;
+    e.mr_.bucketsValid = false;
+    e.mr_.builtCap = 0;
     for (const auto& a : e.arrays_)
     {
         a->resize(0);

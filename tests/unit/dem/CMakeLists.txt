@@ -20,6 +20,7 @@ set(DEM_TESTS
   ParticleArraysTest
   SphereTest
   GridTest
+  MultirateTest
 )
 foreach(t ${DEM_TESTS})
   add_executable(dem${t} ${t}.cpp)

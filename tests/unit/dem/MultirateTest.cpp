@@ -1,0 +1,428 @@
+// Multirate stepping (physics 1.8) against the global step.
+//
+// - Contacts (a bouncing sphere, an oblique impact, a pair collision in
+//   flight): the particle coasts in long steps towards the contact and takes
+//   the fine step within reach of it. Under a constant acceleration a
+//   velocity-Verlet step is exact whatever its length, so the contact is
+//   entered at the same fine step, from the same state up to round-off, and
+//   the rebound equals the global step's to 1e-9 relative (required).
+// - Free flight in a drag field: the external force of each step is the mean
+//   drag over that step at a frozen gas velocity, exact for the velocity at
+//   the step's end; the position then errs by at most |v0 - u| T H/(12 tau)
+//   over a time T in steps of H (the drag's curvature within a step). The
+//   test allows twice that against the exact solution.
+// - The invariant: no contact is entered with a long step. In a box of
+//   colliding spheres every wall and pair contact, at the first fine step it
+//   exists, overlaps by no more than one fine step of approach can make.
+#include "TestScenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <random>
+#include <sstream>
+
+using namespace dem;
+
+namespace {
+
+using Force = std::function<Vec3(const Engine&, std::size_t i, double h)>;
+
+//- blocks of nFine multirate steps; force: the external force of particle i
+//  for a step of h (none: zero)
+void runMultirate(Engine& e, long nFine, int blocks, double V, double range, const Force& force = {},
+                  const std::function<void(Engine&)>& afterStep = {})
+{
+    for (int b = 0; b < blocks; ++b)
+    {
+        e.beginMultirate(nFine, {V, range, 0});
+        for (long s = 0; s < nFine; ++s)
+        {
+            if (!e.multirateIdle())
+            {
+                for (auto* due = &e.multiratePlan(); !due->empty(); due = &e.multirateCheck())
+                {
+                    for (const std::int32_t i : *due)
+                    {
+                        e.externalForces()[i] = force ? force(e, i, e.multirateSteps(i)*e.timeStep()) : Vec3::Zero();
+                    }
+                }
+            }
+            e.multirateStep();
+            if (afterStep) afterStep(e);
+        }
+        e.endMultirate();
+    }
+}
+
+void runGlobal(Engine& e, long steps, const Force& force = {})
+{
+    for (long s = 0; s < steps; ++s)
+    {
+        if (force)
+        {
+            for (std::size_t i = 0; i < e.ownedCount(); ++i) e.externalForces()[i] = force(e, i, e.timeStep());
+        }
+        e.step();
+    }
+}
+
+struct Scene
+{
+    Engine e;
+    int m = 0;
+    double dt = 0;
+};
+
+//- A sphere of sand over a steel plane at z = 0
+void makeBounce(Scene& sc, const Vec3& x0, const Vec3& v0, double R, double e, double mu)
+{
+    sc.m = sc.e.addMaterial({"sand", 7e10, 0.25, 2650});
+    const int steel = sc.e.addMaterial({"steel", 2e11, 0.3, 7850});
+    sc.e.setPairProperties(sc.m, sc.m, {e, mu});
+    sc.e.setPairProperties(sc.m, steel, {e, mu});
+    demtest::addPlane(sc.e, "plane", steel, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.2, 6, 0.2);
+    sc.e.setGravity({0, 0, -9.81});
+    sc.e.insertParticle(x0, R, sc.m, v0);
+    const double mass = demtest::sphereMass(2650, R);
+    const double Estar = contact::effectiveModulus(7e10, 0.25, 2e11, 0.3);
+    sc.dt = contact::hertzContactTime(mass, R, Estar, v0.norm())/40;
+    sc.e.setTimeStep(sc.dt);
+}
+
+double relDiff(const Vec3& a, const Vec3& b)
+{
+    return (a - b).norm()/std::max(b.norm(), 1e-300);
+}
+
+} // namespace
+
+TEST(Multirate, BouncingSphereMatchesGlobalStep)
+{
+    const double R = 1e-4;
+    const Vec3 x0(0, 0, 2e-3), v0(0.5, 0, -5);
+    Scene a, b;
+    makeBounce(a, x0, v0, R, 0.8, 0.4);
+    makeBounce(b, x0, v0, R, 0.8, 0.4);
+    // The flight to the plane and back up takes some 1.6e-3 s.
+    const long nFine = 4096;
+    const double tEnd = 1.6e-3;
+    const int blocks = static_cast<int>(std::ceil(tEnd/(nFine*a.dt)));
+    runMultirate(a.e, nFine, blocks, 8.0, 2e-3);
+    runGlobal(b.e, nFine*blocks);
+    ASSERT_EQ(a.e.stepCount(), b.e.stepCount());
+    const Vec3 va = a.e.velocities()[0], vb = b.e.velocities()[0];
+    std::printf("bounce: multirate v (%.12g %.12g %.12g), global (%.12g %.12g %.12g), rel %.2e;"
+        " particle-steps %ld of %ld\n", va.x(), va.y(), va.z(), vb.x(), vb.y(), vb.z(), relDiff(va, vb),
+        a.e.multirateParticleSteps(), b.e.stepCount());
+    EXPECT_GT(vb.z(), 0) << "the sphere has bounced";
+    EXPECT_LT(relDiff(va, vb), 1e-9);
+    EXPECT_LT(relDiff(a.e.positions()[0], b.e.positions()[0]), 1e-9);
+    EXPECT_LT(relDiff(a.e.angularVelocities()[0], b.e.angularVelocities()[0]), 1e-9);
+    // It coasted most of the way: far fewer steps than the global run's.
+    EXPECT_LT(a.e.multirateParticleSteps(), b.e.stepCount()/10);
+}
+
+TEST(Multirate, ObliqueImpactMatchesGlobalStep)
+{
+    // Gross sliding: the spin and the tangential rebound depend on every
+    // fine step of the contact
+    const double R = 1.5e-4;
+    const Vec3 x0(-1e-3, 0, 1.2e-3), v0(20, 0, -15);
+    Scene a, b;
+    makeBounce(a, x0, v0, R, 0.9, 0.4);
+    makeBounce(b, x0, v0, R, 0.9, 0.4);
+    const long nFine = 1024;
+    const int blocks = static_cast<int>(std::ceil(2.2e-4/(nFine*a.dt)));
+    runMultirate(a.e, nFine, blocks, 40.0, 2e-3);
+    runGlobal(b.e, nFine*blocks);
+    const Vec3 va = a.e.velocities()[0], vb = b.e.velocities()[0];
+    const Vec3 wa = a.e.angularVelocities()[0], wb = b.e.angularVelocities()[0];
+    std::printf("oblique: multirate v (%.12g %.12g %.12g) w_y %.12g, global v (%.12g %.12g %.12g)"
+        " w_y %.12g; particle-steps %ld of %ld\n", va.x(), va.y(), va.z(), wa.y(), vb.x(), vb.y(), vb.z(),
+        wb.y(), a.e.multirateParticleSteps(), b.e.stepCount());
+    EXPECT_GT(vb.z(), 0);
+    EXPECT_GT(std::abs(wb.y()), 1.0) << "the impact has spun the sphere";
+    EXPECT_LT(relDiff(va, vb), 1e-9);
+    EXPECT_LT(relDiff(wa, wb), 1e-9);
+    EXPECT_LT(relDiff(a.e.positions()[0], b.e.positions()[0]), 1e-9);
+    EXPECT_LT(a.e.multirateParticleSteps(), b.e.stepCount()/4);
+}
+
+TEST(Multirate, PairCollisionInFlightMatchesGlobalStep)
+{
+    auto make = [](Engine& e, double& dt)
+    {
+        const int m = e.addMaterial({"glass", 6e10, 0.23, 2500});
+        e.setPairProperties(m, m, {0.9, 0.3});
+        // Off-centre: the collision is oblique, friction spins both.
+        e.insertParticle({-3e-3, 0, 0}, 2e-4, m, {4, 0, 0});
+        e.insertParticle({3e-3, 1.5e-4, 0}, 2.5e-4, m, {-3, 0, 0});
+        const double mStar = contact::effectiveMass(demtest::sphereMass(2500, 2e-4), demtest::sphereMass(2500, 2.5e-4));
+        const double Estar = contact::effectiveModulus(6e10, 0.23, 6e10, 0.23);
+        dt = contact::hertzContactTime(mStar, contact::effectiveRadius(2e-4, 2.5e-4), Estar, 7.0)/40;
+        e.setTimeStep(dt);
+    };
+    Engine a, b;
+    double dt = 0;
+    make(a, dt);
+    make(b, dt);
+    const long nFine = 2048;
+    const int blocks = static_cast<int>(std::ceil(1.5e-3/(nFine*dt)));
+    runMultirate(a, nFine, blocks, 10.0, 2e-3);
+    runGlobal(b, nFine*blocks);
+    double worst = 0;   // of the velocities, spins and positions
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        std::printf("pair %zu: v %.2e, w %.2e, x %.2e\n", i, relDiff(a.velocities()[i], b.velocities()[i]),
+            relDiff(a.angularVelocities()[i], b.angularVelocities()[i]), relDiff(a.positions()[i], b.positions()[i]));
+        worst = std::max({worst, relDiff(a.velocities()[i], b.velocities()[i]),
+                          relDiff(a.angularVelocities()[i], b.angularVelocities()[i]),
+                          relDiff(a.positions()[i], b.positions()[i])});
+    }
+    std::printf("pair: largest relative difference %.2e; v0 after (%.9g %.9g), global (%.9g %.9g);"
+        " particle-steps %ld of %ld\n", worst, a.velocities()[0].x(), a.velocities()[0].y(),
+        b.velocities()[0].x(), b.velocities()[0].y(), a.multirateParticleSteps(), 2*b.stepCount());
+    EXPECT_LT(b.velocities()[0].x(), 0) << "the spheres have collided";
+    // Velocities and positions to 1e-9. The spins to 1e-8: a pair's
+    // tangential history is held in float (Engine::Neighbour), and inputs
+    // that differ by round-off can round it to neighbouring floats.
+    EXPECT_LT(worst, 1e-8);
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        EXPECT_LT(relDiff(a.velocities()[i], b.velocities()[i]), 1e-9);
+        EXPECT_LT(relDiff(a.positions()[i], b.positions()[i]), 1e-9);
+    }
+    EXPECT_LT(a.multirateParticleSteps(), 2*b.stepCount()/4);
+}
+
+TEST(Multirate, DragRelaxationWithinStatedTolerance)
+{
+    // A sphere released across a uniform gas stream, far from everything:
+    // m dv/dt = (m/tau)(u - v) + m g. Exact: v = v_inf + (v0 - v_inf) e^(-t/tau),
+    // v_inf = u + g tau.
+    const double tau = 2e-3, R = 1e-4;
+    const Vec3 u(10, 0, 0), v0(0, 3, 0), g(0, 0, -9.81);
+    Engine e;
+    const int m = e.addMaterial({"sand", 7e10, 0.25, 2650});
+    e.setPairProperties(m, m, {0.9, 0.3});
+    e.setGravity(g);
+    e.insertParticle(Vec3::Zero(), R, m, v0);
+    const double dt = 2e-8;
+    e.setTimeStep(dt);
+    // The mean drag over a step of h at frozen u: the velocity at the step's
+    // end is exact (f = (1 - e^(-h/tau)) tau/h).
+    const Force drag = [&](const Engine& en, std::size_t i, double h)
+    {
+        const double mass = en.mass(i);
+        const Vec3 vInf = u + g*tau;
+        const double f = -std::expm1(-h/tau)*tau/h;
+        return Vec3(mass/tau*f*(vInf - en.velocities()[i]) - mass*g);
+    };
+    const long nFine = 4096;
+    const int blocks = 10;
+    runMultirate(e, nFine, blocks, 20.0, 1e-2, drag);
+    const double T = nFine*blocks*dt;
+    const Vec3 vInf = u + g*tau;
+    const Vec3 vExact = vInf + (v0 - vInf)*std::exp(-T/tau);
+    const Vec3 xExact = vInf*T + (v0 - vInf)*tau*(-std::expm1(-T/tau));
+    const double H = nFine*dt;   // the longest step the block allows
+    const double bound = 2*(v0 - vInf).norm()*T*H/(12*tau);
+    const double ex = (e.positions()[0] - xExact).norm(), ev = (e.velocities()[0] - vExact).norm();
+    std::printf("drag: T/tau %.2f, position error %.3g m (bound %.3g m), velocity error %.3g m/s;"
+        " particle-steps %ld of %ld\n", T/tau, ex, bound, ev, e.multirateParticleSteps(), e.stepCount());
+    EXPECT_LT(ex, bound);
+    EXPECT_LT(ev, 1e-9*vExact.norm() + 1e-12);
+    EXPECT_LE(e.multirateParticleSteps(), 2*blocks);
+}
+
+namespace {
+
+void noContactEnteredWithALongStep(long nFine, int blocks)
+{
+    // Spheres of two sizes in a closed box, fast and in every direction:
+    // some 75 wall and pair contacts. At the first fine step a contact
+    // exists it overlaps by at most what one fine step of approach makes
+    // (its relative speed times dt; Hertz's force cannot have acted yet).
+    Engine e;
+    const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
+    e.setPairProperties(m, m, {0.95, 0.2});
+    demtest::addBox(e, m, Vec3::Zero(), Vec3(8e-3, 8e-3, 8e-3), 3);
+    RandomInsertion ins;
+    ins.boxMin = Vec3::Constant(5e-4);
+    ins.boxMax = Vec3::Constant(7.5e-3);
+    ins.count = 120;
+    ins.radiusMin = 1e-4;
+    ins.radiusMax = 2.5e-4;
+    ins.material = m;
+    e.insertRandom(ins);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> N(0, 3);
+    for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, Vec3(N(rng), N(rng), N(rng)));
+    double vMax = 0;
+    for (const Vec3& v : e.velocities()) vMax = std::max(vMax, v.norm());
+    const double mass = demtest::sphereMass(2500, 1e-4);
+    const double Estar = contact::effectiveModulus(5e9, 0.23, 5e9, 0.23);
+    const double dt = contact::hertzContactTime(0.5*mass, 0.5e-4, Estar, 2*vMax)/20;
+    e.setTimeStep(dt);
+
+    std::map<std::pair<std::int64_t, std::int64_t>, bool> touching;
+    long entered = 0, worstCase = 0;
+    double worst = 0;
+    const auto check = [&](Engine& en)
+    {
+        const auto& x = en.positions();
+        const auto& v = en.velocities();
+        const auto& r = en.radii();
+        const auto& id = en.ids();
+        for (std::size_t i = 0; i < en.size(); ++i)
+        {
+            // walls: the box's six planes
+            for (int d = 0; d < 3; ++d)
+            {
+                for (int side = 0; side < 2; ++side)
+                {
+                    const double gapW = side ? 8e-3 - x[i][d] - r[i] : x[i][d] - r[i];
+                    const auto key = std::make_pair(id[i], -1 - (2*d + side));
+                    const bool now = gapW < 0;
+                    if (now && !touching[key])
+                    {
+                        ++entered;
+                        const double ratio = -gapW/(std::abs(v[i][d])*dt*1.01 + 1e-15);
+                        if (ratio > worst) { worst = ratio; worstCase = entered; }
+                    }
+                    touching[key] = now;
+                }
+            }
+            for (std::size_t j = i + 1; j < en.size(); ++j)
+            {
+                const double gapP = (x[i] - x[j]).norm() - r[i] - r[j];
+                const auto key = std::make_pair(std::min(id[i], id[j]), std::max(id[i], id[j]));
+                const bool now = gapP < 0;
+                if (now && !touching[key])
+                {
+                    ++entered;
+                    const double ratio = -gapP/((v[i] - v[j]).norm()*dt*1.01 + 1e-15);
+                    if (ratio > worst) { worst = ratio; worstCase = entered; }
+                }
+                touching[key] = now;
+            }
+        }
+    };
+    runMultirate(e, nFine, blocks, 1.3*vMax + 1, 2e-3, {}, check);
+    std::printf("box: %ld contacts entered, deepest first overlap %.3f of one fine step's approach"
+        " (contact %ld); particle-steps %ld of %ld\n", entered, worst, worstCase,
+        e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
+    EXPECT_GT(entered, 50);
+    EXPECT_LE(worst, 1.0);
+    EXPECT_LT(e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
+}
+
+} // namespace
+
+TEST(Multirate, NoContactIsEnteredWithALongStep)
+{
+    noContactEnteredWithALongStep(512, 25);
+}
+
+TEST(Multirate, NoContactIsEnteredWithALongStepAcrossShortBlocks)
+{
+    // The same time in blocks of 32 fine steps: the lists and clearances of
+    // one block must not carry over into the next
+    noContactEnteredWithALongStep(32, 400);
+}
+
+TEST(Multirate, SavedAndLoadedContinuesExactly)
+{
+    // Every block starts afresh, whatever the blocks before it did: an engine
+    // saved between blocks and loaded into an engine set up alike (its
+    // foreign surfaces) continues bit for bit
+    const auto make = []()
+    {
+        Engine e;
+        const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
+        e.setPairProperties(m, m, {0.9, 0.3});
+        demtest::addBox(e, m, Vec3::Zero(), Vec3(6e-3, 6e-3, 6e-3), 2);
+        e.setGravity({0, 0, -9.81});
+        RandomInsertion ins;
+        ins.boxMin = Vec3::Constant(4e-4);
+        ins.boxMax = Vec3::Constant(5.6e-3);
+        ins.count = 60;
+        ins.radiusMin = 1e-4;
+        ins.radiusMax = 2e-4;
+        ins.material = m;
+        e.insertRandom(ins);
+        std::mt19937 rng(5);
+        std::normal_distribution<double> N(0, 2);
+        for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, Vec3(N(rng), N(rng), N(rng)));
+        e.setTimeStep(2e-8);
+        // A foreign surface across the box (where particles of another
+        // domain would appear): configuration, kept by load like the walls'
+        // observers
+        const double z = 3e-3;
+        e.setForeignSurfaces({Vec3(0, 0, z), Vec3(0, 0, z)}, {Vec3(6e-3, 0, z), Vec3(6e-3, 6e-3, z)},
+                             {Vec3(6e-3, 6e-3, z), Vec3(0, 6e-3, z)});
+        return e;
+    };
+    Engine a = make();
+    runMultirate(a, 256, 20, 12.0, 2e-3);
+    std::stringstream buf;
+    a.save(buf);
+    Engine b = make();
+    b.load(buf);
+    runMultirate(a, 256, 20, 12.0, 2e-3);
+    runMultirate(b, 256, 20, 12.0, 2e-3);
+    ASSERT_EQ(a.size(), b.size());
+    long differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.ids()[i], b.ids()[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+            differ += a.positions()[i][d] != b.positions()[i][d];
+            differ += a.velocities()[i][d] != b.velocities()[i][d];
+            differ += a.angularVelocities()[i][d] != b.angularVelocities()[i][d];
+        }
+    }
+    std::printf("restart: %zu particles, %ld of their coordinates differ; %zu wall contacts\n",
+        a.size(), differ, a.wallContacts().size());
+    EXPECT_EQ(differ, 0);
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_EQ(a.pairHistories().size(), b.pairHistories().size());
+}
+
+TEST(Multirate, ClearErrors)
+{
+    Scene a;
+    makeBounce(a, Vec3(0, 0, 1e-3), Vec3(0, 0, -5), 1e-4, 0.8, 0.4);
+    // A speed bound below the particle's speed stops at its first step.
+    a.e.beginMultirate(64, {2.0, 1e-3, 0});
+    try
+    {
+        for (int s = 0; s < 64; ++s)
+        {
+            if (!a.e.multirateIdle()) a.e.multiratePlan();
+            a.e.multirateStep();
+        }
+        FAIL() << "no error";
+    }
+    catch (const dem::Error& err)
+    {
+        EXPECT_NE(std::string(err.what()).find("speed bound"), std::string::npos) << err.what();
+        EXPECT_NE(std::string(err.what()).find("particle id 0"), std::string::npos) << err.what();
+    }
+    Scene b;
+    makeBounce(b, Vec3(0, 0, 1e-3), Vec3(0, 0, -5), 1e-4, 0.8, 0.4);
+    b.e.setWallVelocity(0, {0, 0, 1});
+    try
+    {
+        b.e.beginMultirate(64, {10.0, 1e-3, 0});
+        FAIL() << "no error";
+    }
+    catch (const dem::Error& err)
+    {
+        EXPECT_NE(std::string(err.what()).find("fixed walls"), std::string::npos) << err.what();
+    }
+}
