@@ -16,6 +16,7 @@ cloudReport::cloudReport(const fvMesh& mesh, const demWalls& walls)
     walls_(walls),
     seconds_{{0, 0, 0, 0}},
     particleSteps_(0),
+    globalSteps_(0),
     nSubStepsAll_(0),
     maxOverlapRatio_(0)
 {
@@ -63,13 +64,14 @@ void cloudReport::left(label patchi, scalar mass)
 }
 
 
-void cloudReport::subStep(const dem::Engine& engine)
+void cloudReport::subStep(const dem::Engine& engine, const label moved)
 {
     for (const dem::WallContact& c : engine.wallContacts())
     {
         maxOverlapRatio_ = max(maxOverlapRatio_, c.overlap/c.radius);
     }
-    particleSteps_ += double(engine.ownedCount());
+    particleSteps_ += double(moved < 0 ? label(engine.ownedCount()) : moved);
+    globalSteps_ += double(engine.ownedCount());
     ++nSubStepsAll_;
 }
 
@@ -308,6 +310,13 @@ void cloudReport::summary
             summaryMigration(*migration);
         }
         Info<< nl;
+        const scalar global = returnReduce(globalSteps_, sumOp<scalar>());
+        if (global > steps)
+        {
+            Info<< "    multirate stepping       one global step would have taken "
+                << global << " particle-steps, " << global/max(steps, scalar(1))
+                << " times as many" << nl;
+        }
     }
     if (erosion.active())
     {

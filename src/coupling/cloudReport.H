@@ -61,6 +61,9 @@ private:
     std::array<scalar, 4> seconds_;
     //- Particle-steps and sub-steps (this processor)
     scalar particleSteps_;
+    //- What one global DEM step would have taken (every owned particle at
+    //  every sub-step)
+    scalar globalSteps_;
     label nSubStepsAll_;
     //- Largest wall overlap over the radius in the last CFD step
     scalar maxOverlapRatio_;
@@ -84,8 +87,9 @@ public:
         void injected(scalar mass);
         void left(label patchi, scalar mass);
         void time(part p, scalar seconds) { seconds_[int(p)] += seconds; }
-        //- A sub-step done with n particles, its wall contacts
-        void subStep(const dem::Engine& engine);
+        //- A sub-step done, its wall contacts; moved: the particles that
+        //  stepped (multirate; -1: all owned)
+        void subStep(const dem::Engine& engine, label moved = -1);
         void beginStep() { maxOverlapRatio_ = 0; }
 
     // Output

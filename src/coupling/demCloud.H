@@ -85,7 +85,7 @@ private:
         void leaveDomain(std::size_t i, const point& xi);
 
         //- Locate every particle; remove those outside the mesh
-        void relocate();
+        void relocate(const std::vector<std::int32_t>* moved = nullptr);
 
         //- Add the particles the injectors deliver over [t, t + dt]
         void inject(scalar t, scalar dt);
@@ -96,6 +96,17 @@ private:
 
         //- The sub-steps of evolve() (exceptions of the engine propagate)
         void evolveSteps();
+
+        //- Multirate (timeStep/multirate): the CFD step is not dense (at
+        //  most a third of the particles touch something) on any processor
+        bool useMultirate() const;
+
+        //- The sub-steps of a CFD step in multirate blocks
+        void evolveMultirate(scalar t0, scalar h, label nSub);
+
+        //- The processor patches and injection patches: where particles
+        //  appear during a CFD step (multirate's foreign surfaces)
+        void setForeignSurfaces();
 
         //- The particles in OpenFOAM's lagrangian format
         void writeParticles() const;

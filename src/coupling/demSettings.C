@@ -67,6 +67,7 @@ demSettings::demSettings(const fvMesh& mesh)
         )
     ),
     dtRequested_(0),
+    multirate_(false),
     logInterval_(1)
 {
     cd::checkKeywords
@@ -98,6 +99,7 @@ void demSettings::readTimeStep()
     engine_.names.maxOverlapRatio = "timeStep/maxOverlap";
     engine_.names.warnOnly = "timeStep/onViolation warn";
     engine_.names.impactSpeed = "timeStep/impactSpeed";
+    engine_.names.multirate = "timeStep/multirate";
     if (!dict_.isDict("timeStep"))
     {
         return;
@@ -108,7 +110,7 @@ void demSettings::readTimeStep()
         ts,
         {
             "deltaT", "rayleighFraction", "stepsPerContact", "impactSpeed",
-            "maxOverlap", "skin", "onViolation"
+            "maxOverlap", "skin", "onViolation", "multirate"
         }
     );
     dem::TimeStepRules& r = engine_.timeStep;
@@ -128,6 +130,7 @@ void demSettings::readTimeStep()
     engine_.maxOverlapRatio =
         cd::getScalar(ts, "maxOverlap", cd::open(0, 1), defaultMaxOverlap);
     engine_.skin = cd::getScalar(ts, "skin", cd::nonNegative(), 0);
+    multirate_ = ts.getOrDefault<bool>("multirate", false);
 
     if (ts.found("deltaT"))
     {

@@ -103,6 +103,7 @@ private:
 
         dem::EngineSettings engine_;
         scalar dtRequested_;
+        bool multirate_;
         label logInterval_;
         coupling coupling_;
         erosion erosion_;
@@ -150,6 +151,8 @@ public:
         const dem::EngineSettings& engineSettings() const { return engine_; }
         //- The DEM step asked for [s] (<= 0: automatic)
         scalar dtRequested() const { return dtRequested_; }
+        //- Each particle at the step its situation needs (timeStep/multirate)
+        bool multirate() const { return multirate_; }
         label logInterval() const { return logInterval_; }
         const struct coupling& couplingSettings() const { return coupling_; }
         const struct erosion& erosionSettings() const { return erosion_; }

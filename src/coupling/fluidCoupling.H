@@ -66,6 +66,19 @@ class fluidCoupling
         vector dragSum_;
         label nSubSteps_;
 
+        //- What one particle's force over its step adds to the gas source
+        struct exchange
+        {
+            label cell;
+            scalar fK;        //!< f K
+            vector KU;        //!< f K (U_c - U_f + v) + (1 - f) F_other
+            vector offset;    //!< f K (U_c - U_p) (cellMean)
+            scalar mass;
+            vector drag;      //!< D
+        };
+        //- The due particles' exchanges of a multirate fine step, by index
+        std::vector<exchange> pending_;
+
     //- Integral of the gas momentum source over the mesh [N] (last step)
     vector gasSource_;
     //- Drag on all particles, averaged over the last step's sub-steps [N]
@@ -73,6 +86,20 @@ class fluidCoupling
 
     //- Solid volume fraction of each cell, smoothed over smoothingLength
     void smooth(scalarField& solid) const;
+
+    //- The fluid force on owned particle i for a step of h (the engine's
+    //  external force), and what it adds to the gas source
+    exchange particleForce
+    (
+        dem::Engine& engine,
+        particleCells& cells,
+        std::size_t i,
+        scalar h,
+        bool frozen
+    ) const;
+
+    //- Add an exchange, weighted by the fine steps of its step
+    void deposit(const exchange& e, scalar weight);
 
     //- Coupled with cellPoint interpolation: the particles' gas velocity
     //  is corrected towards their cell's mean (cellMeanVelocity)
@@ -120,6 +147,32 @@ public:
         dem::Engine& engine,
         particleCells& cells,
         const char* frozen
+    );
+
+    //- Multirate: the fluid force on the due particles (indices) for their
+    //  own steps of engine.multirateSteps(i) fine steps (called again for
+    //  those whose step was shortened); their limits of a long step: how far
+    //  (interpolationUpdate of the cell) and how long (a twentieth of the
+    //  drag response time)
+    void multirateForces
+    (
+        dem::Engine& engine,
+        particleCells& cells,
+        const char* frozen,
+        const std::vector<std::int32_t>& indices
+    );
+
+    //- Multirate, at the start of a block: every particle's limits of a
+    //  long step from its cell (the gas velocity of the cell for the drag
+    //  response time), so that its first step respects them too
+    void multirateLimits(dem::Engine& engine, const particleCells& cells) const;
+
+    //- Multirate: the end of a fine step, after the due particles' forces
+    //  are final: their exchanges enter the sums, weighted by their steps
+    void multirateSubStep
+    (
+        const dem::Engine& engine,
+        const std::vector<std::int32_t>& moved
     );
 
     //- End a CFD step: the averaged source, the void fraction and the mean

@@ -196,21 +196,21 @@ void particleCells::relocate
     const dem::Engine& engine,
     const std::function<bool(std::size_t)>& skip,
     const std::function<bool(std::size_t, const point&)>& elsewhere,
-    std::vector<std::int32_t>& gone
+    std::vector<std::int32_t>& gone,
+    const std::vector<std::int32_t>* moved
 )
 {
-    const std::size_t n = engine.ownedCount();
     const auto& x = engine.positions();
-    for (std::size_t i = 0; i < n; ++i)
+    const auto one = [&](const std::size_t i)
     {
         const point xi(x[i].x(), x[i].y(), x[i].z());
         if (cell_[i] >= 0 && magSqr(xi - xLocated_[i]) < sqr(safe_[i]))
         {
-            continue;   // still well inside the cell it was found in
+            return;   // still well inside the cell it was found in
         }
         if (skip(i))
         {
-            continue;
+            return;
         }
         const label c = locate(xi, cell_[i]);
         if (c >= 0)
@@ -220,7 +220,7 @@ void particleCells::relocate
         }
         else if (elsewhere(i, xi))
         {
-            continue;
+            return;
         }
         else
         {
@@ -236,6 +236,15 @@ void particleCells::relocate
             }
         }
         cell_[i] = c;
+    };
+    if (moved)
+    {
+        for (const std::int32_t i : *moved) one(std::size_t(i));
+    }
+    else
+    {
+        const std::size_t n = engine.ownedCount();
+        for (std::size_t i = 0; i < n; ++i) one(i);
     }
 }
 

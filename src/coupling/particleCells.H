@@ -111,6 +111,7 @@ public:
 
     //- Cube root of the volume of celli [m]
     scalar cellSize(label celli) const { return cellSize_[celli]; }
+    const scalarField& cellSizes() const { return cellSize_; }
 
     //- The largest d/dx a coupled run accepts (infinite for one-way)
     scalar maxDiameterRatio() const;
@@ -137,7 +138,8 @@ public:
         const dem::Engine& engine,
         const std::function<bool(std::size_t)>& skip,
         const std::function<bool(std::size_t, const point&)>& elsewhere,
-        std::vector<std::int32_t>& gone
+        std::vector<std::int32_t>& gone,
+        const std::vector<std::int32_t>* moved = nullptr  //!< only these (multirate)
     );
 
     //- The gas velocity of a new CFD step (every particle interpolates

@@ -179,6 +179,9 @@ public:
     //  positions); the default: everywhere
     virtual treeBoundBox placementBox() const;
 
+    //- The patch it injects through during the run (-1: none)
+    virtual label injectionPatch() const { return -1; }
+
     //- Restart state (random generator, carried mass, ...)
     virtual void writeState(std::ostream& os) const;
     virtual void readState(std::istream& is);
@@ -248,6 +251,8 @@ public:
 
     //- This processor's part of the patch
     virtual treeBoundBox placementBox() const;
+
+    virtual label injectionPatch() const { return patch_; }
 
     virtual void writeState(std::ostream& os) const;
     virtual void readState(std::istream& is);

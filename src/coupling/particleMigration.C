@@ -381,8 +381,12 @@ bool particleMigration::wantRefresh(bool lastSubStep) const
         const scalar lim = sqr(0.5*skin_);
         const auto& xp = engine_.positions();
         const std::size_t n = engine_.ownedCount();
+        // A particle coasting through a multirate step can touch nothing (it
+        // keeps clear of the processor boundaries): only the others count
+        const bool mr = engine_.multirateActive();
         for (std::size_t i = 0; i < n; ++i)
         {
+            if (mr && !engine_.multirateFine(i)) continue;
             if (magSqr(toFoam(xp[i]) - xRefresh_[i]) > lim) return true;
         }
     }
