@@ -1,0 +1,85 @@
+"""The figures of benchmarks/multirate: python3 compare.py RUN t_global t_multirate t_realE seed...
+
+Erosion agreement: for every quantity q (per patch: SIEM and Finnie volume,
+impacts; the extrados profile of SIEM and Finnie in 10-degree bins of bend
+angle) the multirate run and the global-step run of the same seed differ by
+|q_m - q_g|; the noise is the standard deviation of q over the global-step
+runs of the seeds. erosion_diff_over_noise is the largest over the quantities
+of the mean paired difference over the noise."""
+import math
+import re
+import statistics
+import sys
+
+run, tg, tm, te = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+seeds = sys.argv[5:]
+
+
+def read(case):
+    log = open("%s/%s/log.demErosionFoam" % (run, case)).read()
+    s = log[log.rfind("demCloud summary"):]
+    if not s:
+        sys.exit("no summary in %s/%s/log.demErosionFoam" % (run, case))
+    q = {}
+    m = re.search(r"particle-steps\s+(\S+) in (\S+) s", s)
+    q["particle_steps"], q["cloud_s"] = float(m.group(1)), float(m.group(2))
+    for name, siem, finnie, imp in re.findall(
+            r"^    (\w+): shear impact energy \S+ J, erosion volume SIEM (\S+) m3, Finnie (\S+) m3,"
+            r" impacts (\d+)", s, re.M):
+        q["%s_SIEM" % name] = float(siem)
+        q["%s_Finnie" % name] = float(finnie)
+        q["%s_impacts" % name] = float(imp)
+    for line in open("%s/%s/extrados.txt" % (run, case)):
+        w = line.split()
+        if len(w) == 11 and w[0] == "extrados":
+            for k, v in enumerate(w[2:]):
+                q["extrados_%s_%02d_%02ddeg" % (w[1], 10*k, 10*k + 10)] = float(v)
+    return q
+
+
+g = {s: read("global_" + s) for s in seeds}
+m = {s: read("multirate_" + s) for s in seeds}
+e = read("realE_" + seeds[0])
+keys = [k for k in g[seeds[0]] if k not in ("particle_steps", "cloud_s")]
+
+print("%-32s %12s %12s %12s %12s %8s %12s %8s" % ("quantity", "global mean", "noise (sd)", "multirate",
+      "|m - g|", "/noise", "real E", "/noise"))
+worst, worstKey = 0.0, ""
+worstE, worstEKey = 0.0, ""
+for k in keys:
+    gv = [g[s][k] for s in seeds]
+    mean, sd = statistics.mean(gv), statistics.stdev(gv) if len(gv) > 1 else 0.0
+    diff = statistics.mean(abs(m[s][k] - g[s][k]) for s in seeds)
+    ratio = diff/sd if sd > 0 else (0.0 if diff == 0 else math.inf)
+    dE = abs(e[k] - mean)
+    ratioE = dE/sd if sd > 0 else (0.0 if dE == 0 else math.inf)
+    print("%-32s %12.4g %12.4g %12.4g %12.4g %8.3f %12.4g %8.3f"
+          % (k, mean, sd, statistics.mean(m[s][k] for s in seeds), diff, ratio, e[k], ratioE))
+    if ratio > worst:
+        worst, worstKey = ratio, k
+    if ratioE > worstE:
+        worstE, worstEKey = ratioE, k
+
+
+def peak(q, model):
+    b = [(q["extrados_%s_%02d_%02ddeg" % (model, 10*k, 10*k + 10)], k) for k in range(9)]
+    return 10*max(b)[1] + 5
+
+
+s0 = seeds[0]
+print("extrados_peak_deg_SIEM: global %s, multirate %s, real E %d"
+      % (" ".join(str(peak(g[s], "SIEM")) for s in seeds), " ".join(str(peak(m[s], "SIEM")) for s in seeds),
+         peak(e, "SIEM")))
+print("seeds: %s" % " ".join(seeds))
+print("elbow_particle_steps_global: %.4g" % g[s0]["particle_steps"])
+print("elbow_particle_steps_multirate: %.4g" % m[s0]["particle_steps"])
+print("elbow_cloud_s_global: %.2f" % g[s0]["cloud_s"])
+print("elbow_cloud_s_multirate: %.2f" % m[s0]["cloud_s"])
+print("elbow_cloud_speedup: %.1f" % (g[s0]["cloud_s"]/m[s0]["cloud_s"]))
+print("elbow_wall_s_global: %.2f" % tg)
+print("elbow_wall_s_multirate: %.2f" % tm)
+print("elbow_speedup: %.2f" % (tg/tm))
+print("elbow_real_E_wall_s_multirate: %.2f" % te)
+print("real_E_cost_ratio: %.3f" % (te/tm))
+print("real_E_worst_diff_over_noise: %.3f (%s; one realization against the global mean)" % (worstE, worstEKey))
+print("erosion_diff_over_noise: %.3f (%s)" % (worst, worstKey))
