@@ -92,6 +92,29 @@ void makeBounce(Scene& sc, const Vec3& x0, const Vec3& v0, double R, double e, d
     sc.e.setTimeStep(sc.dt);
 }
 
+//- A closed box [0, L]^3 of soft spheres (radii rMin to rMax, none within
+//  margin of the walls) moving in random directions, each velocity component
+//  normal with deviation sd
+int gasInABox(Engine& e, double L, int count, double rMin, double rMax, double margin, double e_, double sd,
+              unsigned seed)
+{
+    const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
+    e.setPairProperties(m, m, {e_, 0.2});
+    demtest::addBox(e, m, Vec3::Zero(), Vec3::Constant(L), 3);
+    RandomInsertion ins;
+    ins.boxMin = Vec3::Constant(margin);
+    ins.boxMax = Vec3::Constant(L - margin);
+    ins.count = count;
+    ins.radiusMin = rMin;
+    ins.radiusMax = rMax;
+    ins.material = m;
+    e.insertRandom(ins);
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> N(0, sd);
+    for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, Vec3(N(rng), N(rng), N(rng)));
+    return m;
+}
+
 double relDiff(const Vec3& a, const Vec3& b)
 {
     return (a - b).norm()/std::max(b.norm(), 1e-300);
@@ -247,20 +270,7 @@ void noContactEnteredWithALongStep(long nFine, int blocks)
     // exists it overlaps by at most what one fine step of approach makes
     // (its relative speed times dt; Hertz's force cannot have acted yet).
     Engine e;
-    const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
-    e.setPairProperties(m, m, {0.95, 0.2});
-    demtest::addBox(e, m, Vec3::Zero(), Vec3(8e-3, 8e-3, 8e-3), 3);
-    RandomInsertion ins;
-    ins.boxMin = Vec3::Constant(5e-4);
-    ins.boxMax = Vec3::Constant(7.5e-3);
-    ins.count = 120;
-    ins.radiusMin = 1e-4;
-    ins.radiusMax = 2.5e-4;
-    ins.material = m;
-    e.insertRandom(ins);
-    std::mt19937 rng(3);
-    std::normal_distribution<double> N(0, 3);
-    for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, Vec3(N(rng), N(rng), N(rng)));
+    gasInABox(e, 8e-3, 120, 1e-4, 2.5e-4, 5e-4, 0.95, 3, 3);
     double vMax = 0;
     for (const Vec3& v : e.velocities()) vMax = std::max(vMax, v.norm());
     const double mass = demtest::sphereMass(2500, 1e-4);
@@ -342,21 +352,8 @@ TEST(Multirate, SavedAndLoadedContinuesExactly)
     const auto make = []()
     {
         Engine e;
-        const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
-        e.setPairProperties(m, m, {0.9, 0.3});
-        demtest::addBox(e, m, Vec3::Zero(), Vec3(6e-3, 6e-3, 6e-3), 2);
+        gasInABox(e, 6e-3, 60, 1e-4, 2e-4, 4e-4, 0.9, 2, 5);
         e.setGravity({0, 0, -9.81});
-        RandomInsertion ins;
-        ins.boxMin = Vec3::Constant(4e-4);
-        ins.boxMax = Vec3::Constant(5.6e-3);
-        ins.count = 60;
-        ins.radiusMin = 1e-4;
-        ins.radiusMax = 2e-4;
-        ins.material = m;
-        e.insertRandom(ins);
-        std::mt19937 rng(5);
-        std::normal_distribution<double> N(0, 2);
-        for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, Vec3(N(rng), N(rng), N(rng)));
         e.setTimeStep(2e-8);
         // A foreign surface across the box (where particles of another
         // domain would appear): configuration, kept by load like the walls'
