@@ -108,8 +108,27 @@ void fluidCoupling::beginStep()
 }
 
 
-fluidCoupling::exchange fluidCoupling::particleForce
+fluidCoupling::forceContext fluidCoupling::context
 (
+    const dem::Engine& engine
+) const
+{
+    return
+    {
+        gradp_(),
+        mesh_.V().field(),
+        vector(engine.gravity().x(), engine.gravity().y(), engine.gravity().z()),
+        settings_.formulation == demSettings::couplingFormulation::B,
+        dSauter_.size() > 0,
+        cellMean(),
+        engine.multirateActive()
+    };
+}
+
+
+inline fluidCoupling::exchange fluidCoupling::particleForce
+(
+    const forceContext& ctx,
     dem::Engine& engine,
     particleCells& cells,
     const std::size_t i,
@@ -121,20 +140,16 @@ fluidCoupling::exchange fluidCoupling::particleForce
     const auto& v = engine.velocities();
     const auto& r = engine.radii();
     const auto& Fc = engine.contactForces();
-    const bool modelB =
-        settings_.formulation == demSettings::couplingFormulation::B;
-    const bool meanDiameter = dSauter_.size() > 0;
-    const vector g
-    (
-        engine.gravity().x(), engine.gravity().y(), engine.gravity().z()
-    );
+    const bool modelB = ctx.modelB;
+    const bool meanDiameter = ctx.meanDiameter;
+    const vector& g = ctx.g;
 
     const label c = cells.cell(i);
     const point xi(x[i].x(), x[i].y(), x[i].z());
     const vector& Up = cells.gasVelocity(i, xi, frozen);
     const vector Uf
     (
-        cellMean() ? cellMeanVelocity(c, Up, mesh_.V()[c]) : Up
+        ctx.cellMean ? cellMeanVelocity(c, Up, ctx.V[c]) : Up
     );
     const vector vi(v[i].x(), v[i].y(), v[i].z());
     const vector slip = Uf - vi;
@@ -156,7 +171,7 @@ fluidCoupling::exchange fluidCoupling::particleForce
     if (settings_.pressureGradientForce)
     {
         const scalar mFluid = dem::Sphere::volume(r[i])*rhoF_;
-        Fo = -mFluid*(modelB ? g_ : gradp_()[c]);
+        Fo = -mFluid*(modelB ? g_ : ctx.gradp[c]);
     }
     // The drag integrated exactly over the step at frozen K, U and other
     // forces (physics 4.3): D = f K (U - v) - (1 - f) F, F the fluid's
@@ -169,7 +184,7 @@ fluidCoupling::exchange fluidCoupling::particleForce
     const vector Di = fluid::subStepDrag(f, K, slip, Fother);
     const vector Fi = Di + Fo;
     engine.externalForces()[i] = dem::Vec3(Fi.x(), Fi.y(), Fi.z());
-    if (engine.multirateActive())
+    if (ctx.multirate)
     {
         // A long step samples the gas velocity once: it may go as far as
         // the particle goes before the velocity is interpolated afresh, and
@@ -217,10 +232,83 @@ void fluidCoupling::forces
 )
 {
     const std::size_t n = engine.ownedCount();
+    const auto& x = engine.positions();
+    const auto& v = engine.velocities();
+    const auto& r = engine.radii();
+    const auto& Fc = engine.contactForces();
+    std::vector<dem::Vec3>& F = engine.externalForces();
+    const bool coupled = settings_.coupled();
+    const bool modelB =
+        settings_.formulation == demSettings::couplingFormulation::B;
+    const volVectorField& gradp = gradp_();
+    const bool meanDiameter = dSauter_.size() > 0;
     const scalar h = engine.timeStep();
+    const bool offsetCorrected = cellMean();
+    const scalarField& V = mesh_.V().field();
+    const vector g
+    (
+        engine.gravity().x(), engine.gravity().y(), engine.gravity().z()
+    );
+
+    // The global step's pass, written out for the speed of the dense scenes
+    // (the formula of particleForce, which the multirate steps use)
     for (std::size_t i = 0; i < n; ++i)
     {
-        deposit(particleForce(engine, cells, i, h, frozen && frozen[i]), 1);
+        const label c = cells.cell(i);
+        const point xi(x[i].x(), x[i].y(), x[i].z());
+        const vector& Up = cells.gasVelocity(i, xi, frozen && frozen[i]);
+        const vector Uf
+        (
+            offsetCorrected ? cellMeanVelocity(c, Up, V[c]) : Up
+        );
+        const vector vi(v[i].x(), v[i].y(), v[i].z());
+        const vector slip = Uf - vi;
+        const scalar d = 2*r[i];
+        const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
+        scalar K = drag_->K(in, meanDiameter ? dSauter_[c] : 0);
+        if (modelB)
+        {
+            // The drag law's force is that of model A: model B hands the
+            // particles (and the gas) drag/alpha_f, which carries the
+            // dynamic part of the pressure gradient (physics 4.1)
+            K /= alphac_[c];
+        }
+        // The non-drag force of the fluid: model B the buoyancy of the
+        // hydrostatic pressure only (its reaction is the gas's full weight, g
+        // instead of alpha_f g); model A -V_p rho_f grad(p), p kinematic
+        // (with gravity in p: buoyancy)
+        vector Fo(Zero);
+        if (settings_.pressureGradientForce)
+        {
+            const scalar mFluid = dem::Sphere::volume(r[i])*rhoF_;
+            Fo = -mFluid*(modelB ? g_ : gradp[c]);
+        }
+        // The drag integrated exactly over the sub-step at frozen K, U and
+        // other forces (physics 4.3): D = f K (U - v) - (1 - f) F, F the
+        // fluid's other force, gravity and the contact force of the last
+        // step; f = 1 - lambda/2 + ... for lambda = K h/m << 1
+        const scalar m = engine.mass(i);
+        const scalar f = fluid::dragRelaxationFactor(K*h/m);
+        const vector Fother =
+            Fo + m*g + vector(Fc[i].x(), Fc[i].y(), Fc[i].z());
+        const vector Di = fluid::subStepDrag(f, K, slip, Fother);
+        dragSum_ += Di;
+        const vector Fi = Di + Fo;
+        F[i] = dem::Vec3(Fi.x(), Fi.y(), Fi.z());
+
+        if (coupled)
+        {
+            // Gas source -sum D/V, D = f K (U_p - v) - (1 - f) F, written as
+            // -Ksum U + KU (Ksum = sum f K) so that it is exact at the frozen
+            // field and implicit in U
+            KsumStep_[c] += f*K;
+            KUStep_[c] += f*K*(U_[c] - Uf + vi) + (1 - f)*Fother;
+            if (offsetCorrected)
+            {
+                offsetStep_[c] += f*K*(U_[c] - Up);
+                massStep_[c] += m;
+            }
+        }
     }
     ++nSubSteps_;
 }
@@ -239,11 +327,12 @@ void fluidCoupling::multirateForces
         pending_.resize(engine.ownedCount());
     }
     const scalar h = engine.timeStep();
+    const forceContext ctx(context(engine));
     for (const std::int32_t i : indices)
     {
         pending_[i] = particleForce
         (
-            engine, cells, std::size_t(i), engine.multirateSteps(i)*h,
+            ctx, engine, cells, std::size_t(i), engine.multirateSteps(i)*h,
             frozen && frozen[i]
         );
     }

@@ -87,10 +87,21 @@ class fluidCoupling
     //- Solid volume fraction of each cell, smoothed over smoothingLength
     void smooth(scalarField& solid) const;
 
+    //- What every particle's force of one pass needs
+    struct forceContext
+    {
+        const volVectorField& gradp;
+        const scalarField& V;
+        vector g;
+        bool modelB, meanDiameter, cellMean, multirate;
+    };
+    forceContext context(const dem::Engine& engine) const;
+
     //- The fluid force on owned particle i for a step of h (the engine's
     //  external force), and what it adds to the gas source
-    exchange particleForce
+    inline exchange particleForce
     (
+        const forceContext& ctx,
         dem::Engine& engine,
         particleCells& cells,
         std::size_t i,

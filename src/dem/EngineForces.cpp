@@ -52,11 +52,20 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
     const double maxOvl = settings_.maxOverlapRatio;
     const double dt = dt_;
 
-    // The pairs of particle i, list entries k to k + cnt[i]
-    const auto pairsOf = [&](std::size_t i, std::size_t k)
+    // Every particle's pairs in turn (list entries k to k + cnt[i]), or those
+    // of the set's particles alone (their first entries given)
+    const std::size_t count = set ? set->size() : n;
+    std::size_t k = 0;
+    for (std::size_t idx = 0; idx < count; ++idx)
     {
+        std::size_t i = idx;
+        if (set)
+        {
+            i = static_cast<std::size_t>((*set)[idx][0]);
+            k = static_cast<std::size_t>((*set)[idx][1]);
+        }
         const std::size_t end = k + cnt[i];
-        if (k == end) return;
+        if (k == end) continue;
         const Vec3 xi = x[i], vi = v[i], wi = w[i];
         const double ri = r[i], imi = im[i];
         const contact::PairCoefficients* rowTab = tab + static_cast<std::size_t>(mat[i])*nm;
@@ -114,18 +123,6 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
         }
         f[i] += fi;
         t[i] += ti;
-    };
-    if (set)
-    {
-        // Multirate: the fine particles' lists alone (particle, first entry)
-        for (const auto& e : *set) pairsOf(static_cast<std::size_t>(e[0]), static_cast<std::size_t>(e[1]));
-        return;
-    }
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        pairsOf(i, k);
-        k += cnt[i];
     }
 }
 
