@@ -96,12 +96,6 @@ std::pair<const std::int32_t*, const std::int32_t*> TriangleClearance::near(cons
     return {tri_.data() + start_[cell], tri_.data() + start_[cell + 1]};
 }
 
-std::size_t TriangleClearance::memoryBytes() const
-{
-    return (a_.capacity() + b_.capacity() + c_.capacity())*sizeof(Vec3)
-         + (start_.capacity() + tri_.capacity())*sizeof(std::int32_t);
-}
-
 // ============================================================ SphereSnapshot
 
 void SphereSnapshot::build

@@ -35,7 +35,6 @@ public:
     //  among them), as [first, last) into the triangle indices; empty
     //  outside the grid.
     std::pair<const std::int32_t*, const std::int32_t*> near(const Vec3& x) const;
-    std::size_t memoryBytes() const;
 
 private:
     std::vector<Vec3> a_, b_, c_;
@@ -61,7 +60,6 @@ public:
     //- The smallest gap |x - c| - r - radius over the spheres other than id,
     //  or range if none is smaller than range.
     double gap(const Vec3& x, double r, std::int64_t id, double range) const;
-    std::size_t size() const { return entries_.size() + extra_.size(); }
 
 private:
     struct Entry
