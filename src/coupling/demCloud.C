@@ -143,7 +143,10 @@ void demCloud::setUp()
             first + Pstream::myProcNo(), max(Pstream::nProcs(), 1)
         );
     }
-    erosion_->startRateWindowIfDue(mesh_.time().value());
+    erosion_->startRateWindowIfDue
+    (
+        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
+    );
 }
 
 
@@ -321,7 +324,9 @@ void demCloud::evolveSteps()
     }
     fluid_.endStep(engine_, cells_);
     checkCourant(dtCfd);
-    erosion_->startRateWindowIfDue(runTime.value());
+    const processorHalo* halo = m ? &m->halo() : nullptr;
+    erosion_->startRateWindowIfDue(runTime.value(), halo);
+    stopRequested_ = erosion_->updateStatistics(runTime.value(), halo) || stopRequested_;
 
     report_.writeTotals(engine_, *erosion_);
     if (runTime.timeIndex() % settings_.logInterval() == 0)
@@ -593,6 +598,7 @@ void demCloud::write()
     (
         mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
     );
+    erosion_->reportStatistics();
     writeParticles();
     if (migration_)
     {

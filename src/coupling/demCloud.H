@@ -69,6 +69,8 @@ private:
     //- Largest particle Courant number |v| dt_CFD/dx of the last CFD step
     //  (two- and four-way coupling; 0 otherwise)
     scalar courant_;
+    //- The erosion statistics' stop rule is met (erosion/statistics/stopAt)
+    bool stopRequested_ = false;
 
 
     // Private Member Functions
@@ -169,6 +171,10 @@ public:
 
         //- Summary at the end of the run
         void summary() const;
+
+        //- Whether erosion/statistics/stopAt asks the run to end now (the
+        //  solver then writes this time and ends)
+        bool stopRequested() const { return stopRequested_; }
 };
 
 } // End namespace Foam

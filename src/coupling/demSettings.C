@@ -302,7 +302,7 @@ void demSettings::readErosion()
     }
     const dictionary& ed = dict_.subDict("erosion");
     const wordList names(ed.get<wordList>("models"));
-    wordList keys({"models", "rateWindowStart"});
+    wordList keys({"models", "rateWindowStart", "statistics"});
     for (const word& n : names)
     {
         erosionModel::New(n, ed)->enable(erosion_.models);

@@ -5,6 +5,7 @@
 
 #include "wallErosion.H"
 #include "calculatedFvPatchFields.H"
+#include "checkedDictionary.H"
 
 using namespace Foam;
 
@@ -100,6 +101,19 @@ wallErosion::wallErosion
     );
     engine.addObserver(accumulator_.get());
 
+    const dictionary& ed = settings.dict().subDict("erosion");
+    if (ed.found("statistics"))
+    {
+        statistics_.reset
+        (
+            new erosionStatistics
+            (
+                checkedDictionary::subDict(ed, "statistics"), mesh, walls,
+                *accumulator_, settings.wallErosion()
+            )
+        );
+    }
+
     const std::vector<fieldSpec>& specs = fieldSpecs();
     fields_.setSize(label(specs.size()));
     forAll(fields_, i)
@@ -183,7 +197,7 @@ void wallErosion::updateFields(scalar t, const processorHalo* halo)
 }
 
 
-void wallErosion::startRateWindowIfDue(scalar t)
+void wallErosion::startRateWindowIfDue(scalar t, const processorHalo* halo)
 {
     // The baseline of the rates is the erosion at the window's start: taken
     // at the first time t >= rateWindowStart (the end of the CFD step that
@@ -198,6 +212,35 @@ void wallErosion::startRateWindowIfDue(scalar t)
         accumulator_->startRateWindow(t);
         Info<< "demCloud: erosion rates averaged from t = " << t << " s on"
             << endl;
+        if (statistics_)
+        {
+            statistics_->begin(t, mesh_.time().deltaTValue(), halo);
+        }
+    }
+}
+
+
+bool wallErosion::updateStatistics(scalar t, const processorHalo* halo)
+{
+    if (!statistics_ || !accumulator_->rateWindowStarted())
+    {
+        return false;
+    }
+    if (!statistics_->begun())
+    {
+        // a restart from a state without them
+        statistics_->begin(t, mesh_.time().deltaTValue(), halo);
+        return false;
+    }
+    return statistics_->update(t, halo);
+}
+
+
+void wallErosion::reportStatistics() const
+{
+    if (statistics_)
+    {
+        statistics_->report();
     }
 }
 
@@ -207,6 +250,10 @@ void wallErosion::writeState(std::ostream& os) const
     if (accumulator_)
     {
         accumulator_->writeState(os);
+        if (statistics_)
+        {
+            statistics_->writeState(os);
+        }
     }
 }
 
@@ -216,6 +263,10 @@ void wallErosion::readState(std::istream& is)
     if (accumulator_)
     {
         accumulator_->readState(is);
+        if (statistics_)
+        {
+            statistics_->readState(is);
+        }
     }
 }
 

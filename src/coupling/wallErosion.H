@@ -25,6 +25,7 @@ Description
 #include "demSettings.H"
 #include "demWalls.H"
 #include "erosion/ErosionAccumulator.hpp"
+#include "erosionStatistics.H"
 
 #include <functional>
 #include <iosfwd>
@@ -61,6 +62,8 @@ private:
     std::unique_ptr<erosion::ErosionAccumulator> accumulator_;
     scalar rateWindowStart_;
     PtrList<volScalarField> fields_;
+    //- Batch-means intervals of the rates (erosion/statistics), if asked for
+    std::unique_ptr<erosionStatistics> statistics_;
 
 public:
 
@@ -84,8 +87,16 @@ public:
     void updateFields(scalar t, const processorHalo* halo);
 
     //- Start the averaging window of the rates at time t when t has
-    //  reached erosion/rateWindowStart and it has not begun yet
-    void startRateWindowIfDue(scalar t);
+    //  reached erosion/rateWindowStart and it has not begun yet; the
+    //  statistics begin with it (collective)
+    void startRateWindowIfDue(scalar t, const processorHalo* halo);
+
+    //- The statistics at the end of a CFD step at time t (collective):
+    //  true when their stop rule asks the run to end
+    bool updateStatistics(scalar t, const processorHalo* halo);
+
+    //- The statistics' table in the log (collective; nothing without them)
+    void reportStatistics() const;
 
     //- Restart state (nothing when inactive)
     void writeState(std::ostream& os) const;

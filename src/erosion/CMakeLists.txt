@@ -7,6 +7,7 @@ add_library(erosionModels STATIC
   Siem.cpp
   ErosionAccumulator.cpp
   ErosionAccumulatorState.cpp
+  BatchMeans.cpp
 )
 target_include_directories(erosionModels PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
@@ -18,5 +19,5 @@ set_target_properties(erosionModels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS erosionModels ARCHIVE DESTINATION lib)
 install(FILES
   Error.hpp WallMaterial.hpp FrictionTable.hpp Finnie.hpp Siem.hpp ContactMap.hpp
-  ErosionAccumulator.hpp
+  ErosionAccumulator.hpp BatchMeans.hpp
   DESTINATION include/erosion)

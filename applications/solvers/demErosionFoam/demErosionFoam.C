@@ -123,12 +123,21 @@ int main(int argc, char *argv[])
         #include "checkSolution.H"
         carrierChecks::setStage("writing the results");
 
-        if (cloud.valid() && runTime.writeTime())
+        // erosion/statistics/stopAt met: write this time and end
+        const bool stopNow = cloud.valid() && cloud->stopRequested();
+        if (cloud.valid() && (runTime.writeTime() || stopNow))
         {
             cloud->write();
         }
 
-        runTime.write();
+        if (stopNow)
+        {
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
 
         runTime.printExecutionTime(Info);
         carrierChecks::setStage("starting the next CFD step");

@@ -3,6 +3,7 @@ add_executable(erosionUnitTests
   FinnieTest.cpp
   SiemTest.cpp
   AccumulatorTest.cpp
+  BatchMeansTest.cpp
 )
 target_link_libraries(erosionUnitTests PRIVATE erosionModels GTest::gtest_main)
 target_compile_options(erosionUnitTests PRIVATE ${DEMERO_WARNINGS})
