@@ -30,6 +30,7 @@ Description
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "demCloud.H"
+#include "regimeAdvisor.H"
 #include "carrierChecks.H"
 #include "cellFaces.H"
 
@@ -43,12 +44,26 @@ int main(int argc, char *argv[])
         " (transient, incompressible, PIMPLE)."
     );
 
+    argList::addBoolOption
+    (
+        "advise",
+        "Print the case's regime (Stokes number, loading, volume fraction,"
+        " collision and contact times, expected particle-steps) and the"
+        " models it needs, then stop (doc/advisor.md)"
+    );
+
     #include "postProcess.H"
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createMesh.H"
+
+    if (args.found("advise"))
+    {
+        #include "advise.H"
+        return 0;
+    }
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
