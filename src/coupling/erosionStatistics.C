@@ -269,7 +269,7 @@ void erosionStatistics::openFile()
     file_.reset(new OFstream(dir/"erosionStatistics.dat"));
     OFstream& os = file_();
     os.precision(10);
-    os  << "# Erosion rates by batch means (doc/physics.md 3.4), "
+    os  << "# Erosion rates by batch means (doc/physics.md 3.5), "
         << 100*confidence_ << " % intervals: mean and half-width;" << nl
         << "# SIEM and Finnie in kg/m2/s (over the area), impacts in 1/s"
         << nl << "# Time batches batchLength";

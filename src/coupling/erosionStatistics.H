@@ -7,7 +7,7 @@ Class
 
 Description
     Confidence intervals of the erosion rates by batch means (doc/physics.md
-    3.4), from erosion/statistics in constant/demProperties: the averaging
+    3.5), from erosion/statistics in constant/demProperties: the averaging
     window of the rates (from erosion/rateWindowStart) is cut into batches
     (between n and 2n of them, doubling in length as the window grows), and
     the batch rates give each quantity's mean and its confidence interval:

@@ -33,8 +33,10 @@ constexpr scalar collisionsPerPassage = 0.1;
 //  contacts: the global step)
 constexpr scalar denseLimit = 0.1;
 //- Largest Hertz overlap, as a share of the radius, at the impact speed of
-//  a softened material
-constexpr scalar overlapLimit = 0.01;
+//  a softened material on the global step: the bubbling bed of
+//  validation/tradeoff kept its tube's erosion within the noise at 3.7 %
+//  (E = 50 MPa) and lost it at 9.3 % (5 MPa)
+constexpr scalar overlapLimit = 0.04;
 //- Measured costs on one core of this project's reference machine
 //  (benchmarks/multirate, 2026-12): seconds per particle-step of the global
 //  step and of multirate stepping, and per cell and CFD step of the gas
@@ -291,8 +293,8 @@ void regimeAdvisor::advise
     }
     else
     {
-        recE = min(s.eP, modulusForOverlap(s.rhoP, r, s.nuP, vImpact, overlapLimit));
-        whyE = "global step: the softest modulus whose impacts at timeStep/impactSpeed overlap by at most 1 % of the radius";
+        recE = modulusForOverlap(s.rhoP, r, s.nuP, vImpact, overlapLimit);
+        whyE = "global step: the softest modulus whose impacts at timeStep/impactSpeed overlap by at most 4 % of the radius (validation/tradeoff)";
     }
 
     Info<< nl << "demErosionFoam -advise: the regime of this case and the models it needs"

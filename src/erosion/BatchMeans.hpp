@@ -1,4 +1,4 @@
-// Confidence intervals of erosion rates by batch means (physics 3.4).
+// Confidence intervals of erosion rates by batch means (physics 3.5).
 //
 // Impacts on a wall are a random stream: the erosion of a face, a patch or a region
 // over a window [t0, t] estimates a rate whose statistical error the run itself can

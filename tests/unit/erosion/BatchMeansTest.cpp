@@ -1,4 +1,4 @@
-// Batch-means confidence intervals of erosion rates (physics 3.4): Student's t against
+// Batch-means confidence intervals of erosion rates (physics 3.5): Student's t against
 // its tables, the interval's algebra, the series' merging and restart, and the
 // coverage of the stated 95 % intervals on synthetic impact streams of known rate.
 #include "erosion/BatchMeans.hpp"
