@@ -613,6 +613,10 @@ void demCloud::write()
 void demCloud::summary() const
 {
     report_.summary(engine_, *erosion_, migration_.get());
+    erosion_->reportServiceLife
+    (
+        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
+    );
     sources_.summary();
 }
 

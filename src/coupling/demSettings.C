@@ -400,7 +400,7 @@ void demSettings::readPairs()
                 << " { material <wallMaterial>; }" << exit(FatalIOError);
         }
         const dictionary& wd = e.dict();
-        cd::checkKeywords(wd, {"material", "velocity"});
+        cd::checkKeywords(wd, {"material", "velocity", "wearAllowance"});
         const word matName = wd.get<word>("material");
         const label wi = wallMaterials_.find(matName);
         if (wi < 0)
@@ -474,6 +474,7 @@ bool demSettings::wallOf(const polyPatch& pp, wall& w) const
     w.wallMaterial = wallMaterials_.find(w.material);
     w.moves = wd.found("velocity");
     w.velocity = w.moves ? wd.get<vector>("velocity") : vector(Zero);
+    w.wearAllowance = cd::getScalar(wd, "wearAllowance", cd::positive(), 0);
     return true;
 }
 

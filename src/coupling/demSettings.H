@@ -86,6 +86,9 @@ public:
         label wallMaterial = -1;
         bool moves = false;
         vector velocity = Zero;
+        //- The thickness that may wear away before the wall fails [m]
+        //  (0: no service-life estimate)
+        scalar wearAllowance = 0;
     };
 
     struct erosion

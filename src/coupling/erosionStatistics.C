@@ -533,6 +533,27 @@ void erosionStatistics::report() const
 }
 
 
+bool erosionStatistics::regionOnPatch(const std::string& name, label wi) const
+{
+    for (const region& r : regions_)
+    {
+        if (name.rfind(r.name + ".", 0) != 0)
+        {
+            continue;
+        }
+        // a region on several patches counts for each (the faces are
+        // those of this processor: all processors agree once reduced)
+        bool on = false;
+        for (const auto& f : r.faces)
+        {
+            on = on || f.first == wi;
+        }
+        return returnReduce(on, orOp<bool>());
+    }
+    return false;
+}
+
+
 void erosionStatistics::writeState(std::ostream& os) const
 {
     os << "erosionStatistics " << (series_ ? 1 : 0) << '\n';

@@ -137,6 +137,10 @@ public:
 
     bool begun() const { return bool(series_); }
 
+    //- Whether quantity name ("<region>.<quantity>") is of a peak region
+    //  on engine patch wi
+    bool regionOnPatch(const std::string& name, label wi) const;
+
     //- Restart state
     void writeState(std::ostream& os) const;
     void readState(std::istream& is);

@@ -20,11 +20,14 @@ namespace
 
 // Thresholds (doc/advisor.md gives their sources)
 
-//- Crowe's momentum coupling parameter C/(1 + St) above which the
-//  particles' drag changes the gas momentum by more than a per cent
+//- Crowe's momentum coupling parameter C/(1 + St) from which the
+//  particles' drag changes the gas (a per cent of its momentum). The elbow
+//  of validation/tradeoff (1e-3) one-way stays within its noise, though its
+//  outlet pipe's impacts move by 4 % (the particles gather in a rope after
+//  the bend, where the local loading is many times the mean)
 constexpr scalar momentumCouplingLimit = 0.01;
-//- Solid volume fraction above which the void fraction enters (Elghobashi,
-//  Appl. Sci. Res. 52 (1994) 309: four-way above 1e-3)
+//- Solid volume fraction from which the void fraction enters the gas
+//  (Elghobashi, Appl. Sci. Res. 52 (1994) 309: 1e-3 and more)
 constexpr scalar voidFractionLimit = 1e-3;
 //- Collisions per particle over its residence below which collisions are
 //  off
@@ -32,11 +35,13 @@ constexpr scalar collisionsPerPassage = 0.1;
 //- Solid volume fraction above which the scene is dense (enduring
 //  contacts: the global step)
 constexpr scalar denseLimit = 0.1;
-//- Largest Hertz overlap, as a share of the radius, at the impact speed of
-//  a softened material on the global step: the bubbling bed of
-//  validation/tradeoff kept its tube's erosion within the noise at 3.7 %
-//  (E = 50 MPa) and lost it at 9.3 % (5 MPa)
-constexpr scalar overlapLimit = 0.04;
+//- Largest Hertz overlap, as a share of the radius, of an impact at
+//  timeStep/impactSpeed of a softened material: validation/tradeoff kept the
+//  elbow's erosion within its noise at 7.9 % (E/10; 4 % on the bend's SIEM)
+//  and lost it at 19.9 % (E/100: 8 %); the bed's at 9.3 % (within its wider
+//  noise). Below the engine's limit (timeStep/maxOverlap, 10 %) with room
+//  for faster impacts
+constexpr scalar overlapLimit = 0.08;
 //- Measured costs on one core of this project's reference machine
 //  (benchmarks/multirate, 2026-12): seconds per particle-step of the global
 //  step and of multirate stepping, and per cell and CFD step of the gas
@@ -206,7 +211,6 @@ void regimeAdvisor::advise
         alphaP = s.volumePositions/max(s.positionsBox.volume(), VSMALL);
         alphaP = min(alphaP, 0.64);
     }
-    const scalar pi = momentumCouplingLimit;
     const scalar piMom = dilute ? loading/(1 + stRes) : GREAT;
     const scalar tauColl = d/(6*max(alphaP, VSMALL)*max(u0, VSMALL));
     const scalar nColl = tRes/tauColl;
@@ -266,36 +270,42 @@ void regimeAdvisor::advise
     const demSettings::coupling& cs = settings.couplingSettings();
     const word mode = demSettings::couplingModeNames[cs.mode];
 
-    // The recommendations
-    word recMode = "oneWay";
+    // The recommendations: the gas feels the particles (two-way: drag and
+    // void fraction) where they load it or fill it; four-way adds the
+    // collisions between particles (coupling/mode sets their default)
+    const bool coupled =
+        dense || alphaP >= voidFractionLimit || piMom >= momentumCouplingLimit;
+    const bool recCollisions = dense || nColl > collisionsPerPassage;
+    const word recMode =
+        !coupled ? "oneWay" : (recCollisions ? "fourWay" : "twoWay");
     string whyMode;
-    if (alphaP > voidFractionLimit || dense)
-    {
-        recMode = "fourWay";
-        whyMode = "solid volume fraction above 1e-3: the void fraction changes the gas";
-    }
-    else if (piMom > pi)
-    {
-        recMode = "twoWay";
-        whyMode = "momentum coupling C/(1 + St) above 0.01: the particles' drag changes the gas";
-    }
-    else
+    if (!coupled)
     {
         whyMode = "momentum coupling C/(1 + St) below 0.01 and volume fraction below 1e-3: the gas does not feel the particles";
     }
-    const bool recCollisions = dense || nColl > collisionsPerPassage;
-    const bool recMultirate = !dense;
-    scalar recE = s.eP;
-    string whyE;
-    if (recMultirate)
-    {
-        whyE = "multirate stepping: the contacts alone pay for the stiffness, keep the real modulus";
-    }
     else
     {
-        recE = modulusForOverlap(s.rhoP, r, s.nuP, vImpact, overlapLimit);
-        whyE = "global step: the softest modulus whose impacts at timeStep/impactSpeed overlap by at most 4 % of the radius (validation/tradeoff)";
+        whyMode = dense || alphaP >= voidFractionLimit
+          ? "volume fraction 1e-3 or more: the void fraction and the drag change the gas"
+          : "momentum coupling C/(1 + St) 0.01 or more: the particles' drag changes the gas";
+        whyMode += recCollisions
+          ? "; the particles collide (four-way)"
+          : "; their collisions are rare (two-way)";
     }
+    const bool recMultirate = !dense;
+    // The softest modulus whose impacts at the stated speed overlap by at
+    // most overlapLimit: with multirate only the contacts pay for the
+    // stiffness, and the real modulus costs little more (about 1.1 times in
+    // the elbow), on the global step every particle pays for it
+    const scalar recE = modulusForOverlap(s.rhoP, r, s.nuP, vImpact, overlapLimit);
+    const string whyE =
+        "the softest modulus whose impacts at timeStep/impactSpeed overlap by at most 8 % of the radius (validation/tradeoff)"
+      + string
+        (
+            recMultirate
+          ? "; with multirate the real modulus costs only some 1.1 times more"
+          : "; on the global step each particle pays for the stiffness"
+        );
 
     Info<< nl << "demErosionFoam -advise: the regime of this case and the models it needs"
         << " (doc/advisor.md)" << nl << nl
@@ -364,11 +374,11 @@ void regimeAdvisor::advise
     };
     if (cs.mode == demSettings::couplingMode::fourWay && alphaP < 1e-5)
     {
-        warn("four-way coupling at a solid volume fraction below 1e-5: the void fraction is 1 to 1e-5; twoWay or oneWay costs less for the same answer");
+        warn("four-way coupling at a solid volume fraction below 1e-5: a particle meets " + std::to_string(nColl) + " others per passage; twoWay (or oneWay) costs less for the same answer");
     }
-    if (cs.mode == demSettings::couplingMode::oneWay && (loading >= 1 || piMom > 0.1))
+    if (cs.mode == demSettings::couplingMode::oneWay && coupled)
     {
-        warn("one-way coupling at a mass loading of " + std::to_string(loading) + ": the particles change the gas; use twoWay or fourWay");
+        warn("one-way coupling at a mass loading of " + std::to_string(loading) + " and a volume fraction of " + std::to_string(alphaP) + ": the particles change the gas; use twoWay or fourWay");
     }
     if (cs.collisions && !recCollisions)
     {

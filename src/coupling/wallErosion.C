@@ -245,6 +245,128 @@ void wallErosion::reportStatistics() const
 }
 
 
+void wallErosion::reportServiceLife
+(
+    scalar t, const processorHalo* halo
+) const
+{
+    if
+    (
+        !accumulator_ || !accumulator_->rateWindowStarted()
+     || !(t > accumulator_->rateWindowStart())
+    )
+    {
+        return;
+    }
+    bool any = false;
+    for (label wi = 0; wi < walls_.size(); ++wi)
+    {
+        any = any || walls_.wall(wi).wearAllowance > 0;
+    }
+    if (!any)
+    {
+        return;
+    }
+    constexpr scalar year = 365.25*24*3600;
+    // The rates of every face, the neighbours' erosion on ours added
+    List<std::vector<std::vector<double>>> rates(2);
+    for (label m = 0; m < 2; ++m)
+    {
+        rates[m].resize(walls_.size());
+        for (label wi = 0; wi < walls_.size(); ++wi)
+        {
+            rates[m][wi] =
+                m == 0
+              ? accumulator_->erosionRateSIEM(int(wi), t)
+              : accumulator_->erosionRateFinnie(int(wi), t);
+        }
+    }
+    if (halo)
+    {
+        walls_.addRemote(rates, *halo);
+    }
+    std::vector<erosionStatistics::result> stats;
+    if (statistics_ && statistics_->begun())
+    {
+        stats = statistics_->results();
+    }
+    Info<< nl << "demCloud service life (walls/<patch>/wearAllowance worn"
+        << " through at the rates averaged from "
+        << accumulator_->rateWindowStart() << " to " << t << " s):" << nl;
+    for (label wi = 0; wi < walls_.size(); ++wi)
+    {
+        const scalar allowance = walls_.wall(wi).wearAllowance;
+        if (!(allowance > 0))
+        {
+            continue;
+        }
+        const scalar rho = accumulator_->material(int(wi)).density;
+        const fvPatch& fp = mesh_.boundary()[walls_.patches()[wi]];
+        Info<< "    " << walls_.name(wi) << " (" << allowance << " m):";
+        const char* names[2] = {"SIEM", "Finnie"};
+        for (label m = 0; m < 2; ++m)
+        {
+            // the fastest face over the processors, and where it is
+            scalar top = 0;
+            point at(Zero);
+            for (label f = 0; f < walls_.nLocalFaces(wi); ++f)
+            {
+                if (rates[m][wi][f] > top)
+                {
+                    top = rates[m][wi][f];
+                    at = fp.Cf()[f];
+                }
+            }
+            List<scalar> tops(Pstream::nProcs(), Zero);
+            List<point> ats(Pstream::nProcs(), Zero);
+            tops[Pstream::myProcNo()] = top;
+            ats[Pstream::myProcNo()] = at;
+            Pstream::gatherList(tops);
+            Pstream::gatherList(ats);
+            label best = 0;
+            forAll(tops, p)
+            {
+                if (tops[p] > tops[best]) best = p;
+            }
+            if (m == 1) Info<< ";";
+            if (tops[best] > 0)
+            {
+                Info<< " " << names[m] << " " << allowance*rho/tops[best]/year
+                    << " years at the fastest face (" << tops[best]
+                    << " kg/m2/s at " << ats[best] << ")";
+            }
+            else
+            {
+                Info<< " " << names[m] << " no erosion";
+            }
+        }
+        Info<< nl;
+        // the patch's and its regions' mean rates, with their intervals
+        for (const erosionStatistics::result& r : stats)
+        {
+            if (r.unit != "kg/m2/s" || !(r.interval.mean > 0))
+            {
+                continue;
+            }
+            const std::string& n = r.name;
+            const bool ofPatch = n.rfind(walls_.name(wi) + ".", 0) == 0;
+            if (!ofPatch && !statistics_->regionOnPatch(n, wi))
+            {
+                continue;
+            }
+            const scalar lo = r.interval.mean + r.interval.halfWidth;
+            const scalar hi = r.interval.mean - r.interval.halfWidth;
+            Info<< "        at the mean rate of " << n.c_str() << ": "
+                << allowance*rho/r.interval.mean/year << " years (";
+            Info<< allowance*rho/lo/year << " to ";
+            if (hi > 0) Info<< allowance*rho/hi/year; else Info<< "inf";
+            Info<< " with the rate's interval)" << nl;
+        }
+    }
+    Info<< endl;
+}
+
+
 void wallErosion::writeState(std::ostream& os) const
 {
     if (accumulator_)

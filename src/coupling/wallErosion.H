@@ -98,6 +98,12 @@ public:
     //- The statistics' table in the log (collective; nothing without them)
     void reportStatistics() const;
 
+    //- For every wall with walls/<patch>/wearAllowance: the time to wear
+    //  through it at the fastest face's SIEM and Finnie rates at time t,
+    //  and at the patch's and its peak regions' mean rates with their
+    //  intervals (collective; the log)
+    void reportServiceLife(scalar t, const processorHalo* halo) const;
+
     //- Restart state (nothing when inactive)
     void writeState(std::ostream& os) const;
     void readState(std::istream& is);
