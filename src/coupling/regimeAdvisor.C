@@ -362,7 +362,7 @@ void regimeAdvisor::advise
         << "    youngsModulus              " << recE << " Pa  [" << s.eP << "]: "
         << whyE.c_str() << nl
         << "    timeStep/stepsPerContact   20  [" << ts.stepsPerContact << "]:"
-        << " the SIEM energy within the seed-to-seed noise (validation/tradeoff)" << nl;
+        << " the bed lost its erosion at 10, both scenes kept it at 20 (validation/tradeoff)" << nl;
 
     // What the case models that its scene does not need, or misses
     Info<< nl << "  Warnings:" << nl;
