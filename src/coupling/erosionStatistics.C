@@ -47,7 +47,6 @@ erosionStatistics::erosionStatistics
     mesh_(mesh),
     walls_(walls),
     acc_(acc),
-    dictFile_(dict.name()),
     minBatches_(10),
     confidence_(0.95),
     batchLength_(0),

@@ -82,7 +82,6 @@ private:
     const fvMesh& mesh_;
     const demWalls& walls_;
     const erosion::ErosionAccumulator& acc_;
-    fileName dictFile_;
 
     label minBatches_;
     scalar confidence_;
