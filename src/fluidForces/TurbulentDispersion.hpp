@@ -4,7 +4,8 @@
 // A RANS carrier gives the particles its mean velocity U only. The model adds
 // a fluctuation u' that the particle sees for the life of an eddy:
 //     u'_i = sigma N_i,   sigma = sqrt(2 k/3),   N_i independent N(0, 1),
-// so that (u'^2)/2 has the mean k, and an eddy lives
+// so that (u'^2)/2 has the mean k (|N| is at most maxNormal), and an eddy
+// lives
 //     T_e = min(k/epsilon, c_ps k^(3/2)/(epsilon |U + u' - v|)),   c_ps = 0.16432,
 // the eddy's own time or the time the particle takes to cross it (the form
 // of OpenFOAM's StochasticDispersionRAS; its u' is sigma |N| times a random
@@ -31,6 +32,13 @@ constexpr double cps = 0.16432;
 
 //- The age of an eddy that never was: the particle's first step draws one
 constexpr double noEddy = 1e300;
+
+//- The longest normal vector (N_1, N_2, N_3): a longer one is shortened to
+//  this length, so that |u'| <= 5 sigma bounds the speed a particle is
+//  driven to (the multirate speed bound, physics 1.7). It changes one eddy
+//  in 65000 (the chi distribution of 3 degrees of freedom beyond 5: 1.5e-5)
+//  and the variance by 1.1e-5 relative.
+constexpr double maxNormal = 5;
 
 //- A particle's eddy: the fluctuation it sees [m/s] and its age [s]
 struct Eddy
@@ -115,8 +123,9 @@ inline bool renew(Eddy& e, double lifetime, double k, std::uint64_t key)
     {
         return false;
     }
-    const double s = sigma(k);
     const std::array<double, 3> n = normals(key);
+    const double length = std::sqrt(n[0]*n[0] + n[1]*n[1] + n[2]*n[2]);
+    const double s = sigma(k)*(length > maxNormal ? maxNormal/length : 1.0);
     e.u = {{s*n[0], s*n[1], s*n[2]}};
     e.age = 0;
     return true;

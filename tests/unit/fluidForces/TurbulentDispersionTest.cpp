@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -111,6 +112,25 @@ TEST(TurbulentDispersion, RenewalAtMostOneStepLate)
     Eddy e;
     EXPECT_TRUE(renew(e, 0, 0, drawKey(1, 0, 0, 0)));
     EXPECT_EQ(e.u[0], 0);
+}
+
+TEST(TurbulentDispersion, FluctuationAtMostFiveSigma)
+{
+    // 400000 eddies: |u'| <= 5 sigma (about 6 of them beyond it unclamped),
+    // the variance per component still 2k/3
+    const double k = 1.5;
+    double sum2 = 0, largest = 0;
+    const int n = 400000;
+    for (int i = 0; i < n; ++i)
+    {
+        Eddy e;
+        renew(e, 1, k, drawKey(11, i, 0, 0));
+        const double u2 = e.u[0]*e.u[0] + e.u[1]*e.u[1] + e.u[2]*e.u[2];
+        sum2 += u2;
+        largest = std::max(largest, std::sqrt(u2));
+    }
+    EXPECT_LE(largest, maxNormal*sigma(k)*(1 + 1e-12));
+    EXPECT_NEAR(sum2/(3*n), 2*k/3, 4*std::sqrt(2.0/(3*n)));
 }
 
 TEST(TurbulentDispersion, TracerSpreadAgainstTaylor)
