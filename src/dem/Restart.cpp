@@ -162,6 +162,11 @@ void Engine::load(std::istream& is)
         detail::fail("load: the stream is not a dem::Engine state (bad header)");
 
     Engine e;
+    // Settings of the caller that the state does not hold: whether particles
+    // touch each other (a one-way run has no pair of particle materials) and
+    // the names its messages give the settings
+    e.settings_.particleCollisions = settings_.particleCollisions;
+    e.settings_.names = settings_.names;
     get(is, e.settings_.skin);
     get(is, e.settings_.maxOverlapRatio);
     get(is, e.settings_.wallSmoothAngleDeg);

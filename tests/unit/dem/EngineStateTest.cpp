@@ -119,6 +119,51 @@ TEST(EngineState, SaveLoadContinuesExactly)
     EXPECT_THROW(b.load(bad), Error);
 }
 
+// Without particle collisions no pair of particle materials needs contact
+// properties; a loaded engine keeps that setting of the caller's (it is not
+// part of the state), and continues exactly.
+TEST(EngineState, LoadKeepsParticleCollisionsOff)
+{
+    EngineSettings settings;
+    settings.particleCollisions = false;
+    const auto make = [&settings]()
+    {
+        Engine eng(settings);
+        const int m = eng.addMaterial({"p", 1e7, 0.3, 2500});
+        const int s = eng.addMaterial({"steel", 2e8, 0.3, 7800});
+        eng.setPairProperties(m, s, {0.7, 0.3});
+        demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, 2);
+        RandomInsertion ins;
+        ins.boxMin = {0, 0, 0};
+        ins.boxMax = {0.02, 0.02, 0.04};
+        ins.count = 50;
+        ins.radiusMin = 8e-4;
+        ins.radiusMax = 1.2e-3;
+        ins.material = m;
+        eng.insertRandom(ins);
+        eng.setGravity({0, 0, -9.81});
+        eng.setTimeStep(1e-5);
+        return eng;
+    };
+    Engine a = make();
+    a.run(500);
+    std::stringstream buf;
+    a.save(buf);
+    Engine b(settings);
+    b.load(buf);
+    EXPECT_FALSE(b.settings().particleCollisions);
+    a.run(300);
+    ASSERT_NO_THROW(b.run(300));
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            EXPECT_EQ(a.positions()[i][d], b.positions()[i][d]);
+        }
+    }
+}
+
 // External force: a constant force F on a free particle gives x = F t^2/(2m)
 // exactly (velocity Verlet is exact for constant acceleration, up to round-off).
 TEST(EngineState, ExternalForceAndTorque)
