@@ -80,6 +80,12 @@ void cloudState::read(const parts& p) const
             << "Could not read the demCloud restart state " << f
             << exit(FatalError);
     }
+    if (p.dispersion && !p.dispersion->readState(is, p.engine.ownedCount()))
+    {
+        Info<< "demCloud: " << f << " holds no eddies of turbulent"
+            << " dispersion: every particle draws a new one at its next step"
+            << endl;
+    }
     if (nCells != p.engine.ownedCount())
     {
         FatalErrorInFunction
@@ -114,6 +120,11 @@ void cloudState::write(const parts& p) const
         os << "\n";
     }
     p.erosion.writeState(os);
+    if (p.dispersion)
+    {
+        os << "\n";
+        p.dispersion->writeState(os, n);
+    }
 }
 
 

@@ -10,7 +10,9 @@ Description
     processor's own in a decomposed run): the engine (particles with their
     contact histories), the mass book-keeping, the cell of every particle (a
     restart locates them exactly as the uninterrupted run did: a point on a
-    face belongs to either cell), the injectors' state and the erosion sums.
+    face belongs to either cell), the injectors' state, the erosion sums and,
+    with turbulent dispersion, each particle's eddy (a state without them,
+    written by a run without dispersion, gives every particle a new eddy).
 
 \*---------------------------------------------------------------------------*/
 
@@ -23,6 +25,7 @@ Description
 #include "particleCells.H"
 #include "particleInjector.H"
 #include "wallErosion.H"
+#include "turbulentDispersion.H"
 #include "dem/Engine.hpp"
 
 namespace Foam
@@ -42,6 +45,8 @@ public:
         particleCells& cells;
         PtrList<particleInjector>& injectors;
         wallErosion& erosion;
+        //- The eddies of the particles (nullptr: no dispersion)
+        turbulentDispersion* dispersion;
     };
 
     explicit cloudState(const fvMesh& mesh) : mesh_(mesh) {}

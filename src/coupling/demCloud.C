@@ -53,7 +53,12 @@ demCloud::demCloud
     cells_(U.mesh(), engine_, settings_.couplingSettings()),
     walls_(U.mesh(), settings_),
     sources_(U.mesh(), settings_),
-    fluid_(U, p, alphac, g, rhoF, muF, settings_.couplingSettings()),
+    dispersion_(U.mesh(), engine_, settings_.couplingSettings()),
+    fluid_
+    (
+        U, p, alphac, g, rhoF, muF, settings_.couplingSettings(),
+        dispersion_.on() ? &dispersion_ : nullptr
+    ),
     report_(U.mesh(), walls_),
     state_(U.mesh()),
     courant_(0)
@@ -121,6 +126,8 @@ void demCloud::setUp()
                 d.first, d.second, walls_.patches()
             )
         );
+        // A particle's eddy moves with it
+        migration_->carry(dispersion_.eddies());
     }
     walls_.addTo(engine_, migration_ ? &migration_->halo() : nullptr);
     if (settings_.multirate())
@@ -152,7 +159,11 @@ void demCloud::setUp()
 
 cloudState::parts demCloud::stateParts()
 {
-    return {engine_, report_.totals(), cells_, sources_.injectors(), *erosion_};
+    return
+    {
+        engine_, report_.totals(), cells_, sources_.injectors(), *erosion_,
+        dispersion_.on() ? &dispersion_ : nullptr
+    };
 }
 
 
@@ -410,6 +421,11 @@ void demCloud::evolveMultirate(const scalar t0, const scalar h, const label nSub
         rMax = max(rMax, r[i]);
     }
     vMax = max(vMax, gMax(mag(fluid_.U().primitiveField())));
+    if (dispersion_.on())
+    {
+        // The gas a particle sees carries its eddy's fluctuation
+        vMax = max(vMax, dispersion_.speedBound(fluid_.U(), engine_.ownedCount()));
+    }
     vMax = max(vMax, sources_.maxSpeedToCome(fluid_.U()));
     reduce(vMax, maxOp<scalar>());
     rMax = max(returnReduce(rMax, maxOp<scalar>()), 0.5*sources_.diameterRange().second);

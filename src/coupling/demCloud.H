@@ -35,6 +35,7 @@ Description
 #include "wallErosion.H"
 #include "particleSources.H"
 #include "particleCells.H"
+#include "turbulentDispersion.H"
 #include "fluidCoupling.H"
 #include "particleMigration.H"
 #include "cloudState.H"
@@ -60,6 +61,7 @@ private:
     particleCells cells_;
     demWalls walls_;
     particleSources sources_;
+    turbulentDispersion dispersion_;
     fluidCoupling fluid_;
     cloudReport report_;
     cloudState state_;

@@ -36,6 +36,13 @@ const Enum<demSettings::couplingMode> demSettings::couplingModeNames
     {couplingMode::fourWay, "fourWay"}
 });
 
+const Enum<demSettings::dispersionModel>
+demSettings::dispersionModelNames
+({
+    {dispersionModel::none, "none"},
+    {dispersionModel::stochasticRAS, "stochasticRAS"}
+});
+
 const Enum<demSettings::couplingFormulation>
 demSettings::couplingFormulationNames
 ({
@@ -164,7 +171,7 @@ void demSettings::readCoupling()
             "mode", "formulation", "particleCollisions", "drag",
             "pressureGradientForce", "alphaMin", "interpolation",
             "interpolationUpdate", "smoothingLength", "solveCarrier",
-            s.drag + "Coeffs"
+            "dispersion", s.drag + "Coeffs"
         }
     );
     s.mode = cd::getEnum(c, "mode", couplingModeNames, s.mode);
@@ -196,6 +203,24 @@ void demSettings::readCoupling()
             << "(mode " << couplingModeNames[s.mode] << " here)" << nl
             << "    set mode oneWay, or solveCarrier on (the default)"
             << exit(FatalIOError);
+    }
+    if (c.found("dispersion"))
+    {
+        if (!c.isDict("dispersion"))
+        {
+            FatalIOErrorInFunction(c)
+                << "coupling/dispersion in " << c.name() << " must be a "
+                << "dictionary: dispersion { model stochasticRAS; seed 1; }"
+                << " (model: " << dispersionModelNames.names() << ")"
+                << exit(FatalIOError);
+        }
+        const dictionary& d = c.subDict("dispersion");
+        cd::checkKeywords(d, {"model", "seed"});
+        s.dispersion = cd::getEnum(d, "model", dispersionModelNames, s.dispersion);
+        if (d.found("seed"))
+        {
+            s.dispersionSeed = cd::getLabel(d, "seed", 0, labelMax);
+        }
     }
 }
 

@@ -54,6 +54,10 @@ public:
     enum class interpolationScheme { cellPoint, cell };
     static const Enum<interpolationScheme> interpolationSchemeNames;
 
+    //- Turbulent dispersion of the particles (doc/physics.md, section 4.5)
+    enum class dispersionModel { none, stochasticRAS };
+    static const Enum<dispersionModel> dispersionModelNames;
+
     struct coupling
     {
         couplingMode mode = couplingMode::fourWay;
@@ -72,6 +76,10 @@ public:
         //- One-way only: solve the carrier (on) or keep the gas fields of the
         //  start time (off: a frozen, e.g. converged steady, flow)
         bool solveCarrier = true;
+        //- The fluctuation of the gas velocity that the particles see
+        dispersionModel dispersion = dispersionModel::none;
+        //- The seed of its random numbers
+        label dispersionSeed = 1;
 
         bool coupled() const { return mode != couplingMode::oneWay; }
     };

@@ -21,7 +21,8 @@ fluidCoupling::fluidCoupling
     const dimensionedVector& g,
     scalar rhoF,
     scalar muF,
-    const demSettings::coupling& settings
+    const demSettings::coupling& settings,
+    turbulentDispersion* dispersion
 )
 :
     mesh_(U.mesh()),
@@ -33,6 +34,7 @@ fluidCoupling::fluidCoupling
     muF_(muF),
     settings_(settings),
     drag_(dragModel::New(settings.drag, settings.dict)),
+    dispersion_(dispersion),
     Ksum_
     (
         IOobject("demKsum", U.mesh().time().timeName(), U.mesh()),
@@ -105,6 +107,10 @@ void fluidCoupling::beginStep()
     }
     dragSum_ = Zero;
     nSubSteps_ = 0;
+    if (dispersion_)
+    {
+        dispersion_->beginStep();
+    }
 }
 
 
@@ -152,7 +158,16 @@ inline fluidCoupling::exchange fluidCoupling::particleForce
         ctx.cellMean ? cellMeanVelocity(c, Up, ctx.V[c]) : Up
     );
     const vector vi(v[i].x(), v[i].y(), v[i].z());
-    const vector slip = Uf - vi;
+    // The gas velocity the particle sees over its step: with dispersion
+    // the fluctuation of its eddy, a new eddy when it has expired
+    // (physics 4.5)
+    const vector Us
+    (
+        dispersion_
+      ? Uf + dispersion_->fluctuation(i, engine.ids()[i], c, Uf, vi, nSubSteps_)
+      : Uf
+    );
+    const vector slip = Us - vi;
     const scalar d = 2*r[i];
     const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
     scalar K = drag_->K(in, meanDiameter ? dSauter_[c] : 0);
@@ -188,12 +203,18 @@ inline fluidCoupling::exchange fluidCoupling::particleForce
     {
         // A long step samples the gas velocity once: it may go as far as
         // the particle goes before the velocity is interpolated afresh, and
-        // last a twentieth of its drag response time m/K
+        // last a twentieth of its drag response time m/K, and no longer
+        // than what is left of its eddy's life after this step
+        scalar maxTime = K > 0 ? 0.05*m/K : GREAT;
+        if (dispersion_)
+        {
+            maxTime = min(maxTime, dispersion_->timeLimit(i, c, Uf, vi, h));
+        }
         engine.setMultirateLimits
         (
             i,
             max(settings_.interpolationUpdate, 0.01)*cells.cellSize(c),
-            K > 0 ? 0.05*m/K : GREAT
+            maxTime
         );
     }
 
@@ -202,7 +223,7 @@ inline fluidCoupling::exchange fluidCoupling::particleForce
     // and implicit in U
     return
     {
-        c, f*K, f*K*(U_[c] - Uf + vi) + (1 - f)*Fother, f*K*(U_[c] - Up),
+        c, f*K, f*K*(U_[c] - Us + vi) + (1 - f)*Fother, f*K*(U_[c] - Up),
         m, Di
     };
 }
@@ -249,6 +270,8 @@ void fluidCoupling::forces
     (
         engine.gravity().x(), engine.gravity().y(), engine.gravity().z()
     );
+    turbulentDispersion* const dispersion = dispersion_;
+    const auto& ids = engine.ids();
 
     // The global step's pass, written out for the speed of the dense scenes
     // (the formula of particleForce, which the multirate steps use)
@@ -262,7 +285,15 @@ void fluidCoupling::forces
             offsetCorrected ? cellMeanVelocity(c, Up, V[c]) : Up
         );
         const vector vi(v[i].x(), v[i].y(), v[i].z());
-        const vector slip = Uf - vi;
+        // With dispersion the fluctuation of the particle's eddy (physics
+        // 4.5), its age advanced by the sub-step
+        vector Us(Uf);
+        if (dispersion)
+        {
+            Us += dispersion->fluctuation(i, ids[i], c, Uf, vi, nSubSteps_);
+            dispersion->advance(i, h);
+        }
+        const vector slip = Us - vi;
         const scalar d = 2*r[i];
         const fluid::DragInput in{d, alphac_[c], rhoF_, muF_, mag(slip)};
         scalar K = drag_->K(in, meanDiameter ? dSauter_[c] : 0);
@@ -302,7 +333,7 @@ void fluidCoupling::forces
             // -Ksum U + KU (Ksum = sum f K) so that it is exact at the frozen
             // field and implicit in U
             KsumStep_[c] += f*K;
-            KUStep_[c] += f*K*(U_[c] - Uf + vi) + (1 - f)*Fother;
+            KUStep_[c] += f*K*(U_[c] - Us + vi) + (1 - f)*Fother;
             if (offsetCorrected)
             {
                 offsetStep_[c] += f*K*(U_[c] - Up);
@@ -369,10 +400,12 @@ void fluidCoupling::multirateLimits
         {
             K /= alphac_[c];
         }
-        engine.setMultirateLimits
-        (
-            i, update*cells.cellSize(c), K > 0 ? 0.05*engine.mass(i)/K : GREAT
-        );
+        scalar maxTime = K > 0 ? 0.05*engine.mass(i)/K : GREAT;
+        if (dispersion_)
+        {
+            maxTime = min(maxTime, dispersion_->timeLimit(i, c, U_[c], vi, 0));
+        }
+        engine.setMultirateLimits(i, update*cells.cellSize(c), maxTime);
     }
 }
 
@@ -386,6 +419,15 @@ void fluidCoupling::multirateSubStep
     for (const std::int32_t i : moved)
     {
         deposit(pending_[i], engine.multirateSteps(i));
+    }
+    if (dispersion_)
+    {
+        // The eddies age by the steps the moved particles took
+        const scalar h = engine.timeStep();
+        for (const std::int32_t i : moved)
+        {
+            dispersion_->advance(std::size_t(i), engine.multirateSteps(i)*h);
+        }
     }
     ++nSubSteps_;
 }
@@ -453,6 +495,10 @@ void fluidCoupling::endStep
     }
     particleDrag_ = returnReduce(dragSum_, sumOp<vector>())/scalar(nSub);
     gradp_.clear();
+    if (dispersion_)
+    {
+        dispersion_->endStep();
+    }
 }
 
 

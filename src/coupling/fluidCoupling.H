@@ -8,7 +8,8 @@ Class
 Description
     What the gas and the particles exchange (doc/physics.md, section 4):
       - the fluid force on every particle at every DEM sub-step: drag at the
-        interpolated gas velocity, integrated exactly over the sub-step at
+        interpolated gas velocity (plus the turbulent fluctuation of
+        turbulentDispersion, when on), integrated exactly over the sub-step at
         frozen drag coefficient and forces (physics 4.3), with the pressure
         gradient force (model A) or buoyancy (model B), handed to the engine
         as an external force,
@@ -27,6 +28,7 @@ Description
 
 #include "demSettings.H"
 #include "particleCells.H"
+#include "turbulentDispersion.H"
 #include "dragModel.H"
 #include "dem/Engine.hpp"
 
@@ -44,6 +46,8 @@ class fluidCoupling
     const scalar muF_;                 //!< carrier dynamic viscosity [Pa s]
     const demSettings::coupling& settings_;
     autoPtr<dragModel> drag_;
+    //- The turbulent fluctuation the particles see (nullptr: none)
+    turbulentDispersion* dispersion_;
 
     //- Sum of drag coefficients per unit volume / rho_f [1/s] (implicit)
     volScalarField Ksum_;
@@ -136,7 +140,8 @@ public:
         const dimensionedVector& g,
         scalar rhoF,
         scalar muF,
-        const demSettings::coupling& settings
+        const demSettings::coupling& settings,
+        turbulentDispersion* dispersion
     );
 
     const word& dragName() const { return drag_->type(); }

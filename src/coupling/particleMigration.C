@@ -98,6 +98,7 @@ particleMigration::particleMigration
     sent_(engine.addParticleArray<char>("ghostSent", 0)),
     xRefresh_(engine.addParticleArray<point>("xRefresh", particleCells::nowhere)),
     stray_(engine.addParticleArray<char>("stray", 0)),
+    carried_(nullptr),
     nStrays_(0),
     refreshWanted_(false),
     ghostsValid_(false),
@@ -173,6 +174,7 @@ particleMigration::outgoing particleMigration::collectStrays
     outgoing out;
     out.states.resize(nNbr);
     out.cells.resize(nNbr);
+    out.carried.resize(nNbr);
     out.histories.resize(nNbr);
     std::vector<std::int32_t> gone, left;
     std::unordered_map<std::int64_t, label> dest;
@@ -200,6 +202,10 @@ particleMigration::outgoing particleMigration::collectStrays
         }
         out.states[r.first].push_back(engine_.particleState(i));
         out.cells[r.first].push_back(r.second);
+        if (carried_)
+        {
+            out.carried[r.first].push_back((*carried_)[i]);
+        }
         // Touching a wall? (the contacts are sorted by particle) Its wall
         // contact ends here and starts anew there
         const auto wc = std::lower_bound
@@ -250,8 +256,8 @@ void particleMigration::moveStrays
 {
     const outgoing out = collectStrays(cells, leave);
 
-    // Wire format of a move: the state, the cell on the receiver; then the
-    // contact histories
+    // Wire format of a move: the state, the cell on the receiver, the
+    // carried entry; then the contact histories
     const label nNbr = halo_->procs().size();
     std::vector<buffer> send(nNbr), recv;
     for (label k = 0; k < nNbr; ++k)
@@ -262,6 +268,10 @@ void particleMigration::moveStrays
         {
             processorHalo::put(b, out.states[k][m]);
             processorHalo::put(b, out.cells[k][m]);
+            if (carried_)
+            {
+                processorHalo::put(b, out.carried[k][m]);
+            }
         }
         processorHalo::put(b, label(out.histories[k].size()));
         for (const dem::PairHistory& h : out.histories[k])
@@ -281,6 +291,11 @@ void particleMigration::moveStrays
             const label celli = processorHalo::get<label>(b, pos);
             const std::int32_t i = engine_.adoptParticle(st);
             cells.place(std::size_t(i), toFoam(st.x), celli);
+            if (carried_)
+            {
+                (*carried_)[i] =
+                    processorHalo::get<std::array<double, 4>>(b, pos);
+            }
         }
         const label nh = processorHalo::get<label>(b, pos);
         std::vector<dem::PairHistory> h(nh);

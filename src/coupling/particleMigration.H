@@ -22,7 +22,8 @@ Description
     the Verlet skin since the last renewal.
 
     Wire formats, each in one place: a moving particle is its
-    dem::ParticleState and its cell on the receiver; a ghost is its id,
+    dem::ParticleState, its cell on the receiver and the entry of the
+    carried array (turbulent dispersion: its eddy); a ghost is its id,
     position, velocity, angular velocity, radius and material; a ghost's
     motion of a sub-step is its position, velocity and angular velocity.
 
@@ -37,6 +38,7 @@ Description
 #include "particleCells.H"
 #include "dem/Engine.hpp"
 
+#include <array>
 #include <functional>
 #include <memory>
 
@@ -65,6 +67,8 @@ private:
         dem::ParticleArray<point>& xRefresh_;
         //- In a neighbour's cell, waiting for the next refresh
         dem::ParticleArray<char>& stray_;
+        //- A caller's array that moves with a particle (nullptr: none)
+        dem::ParticleArray<std::array<double, 4>>* carried_;
 
     //- Owned particles sent to each neighbour as ghosts (in the order the
     //  neighbour holds them)
@@ -99,6 +103,7 @@ private:
         {
             std::vector<std::vector<dem::ParticleState>> states;
             std::vector<std::vector<label>> cells;
+            std::vector<std::vector<std::array<double, 4>>> carried;
             std::vector<std::vector<dem::PairHistory>> histories;
         };
 
@@ -133,6 +138,10 @@ public:
     );
 
     const processorHalo& halo() const { return *halo_; }
+
+    //- A per-particle array of the caller that moves with its particle to
+    //  another processor (the same on every processor; nullptr: none)
+    void carry(dem::ParticleArray<std::array<double, 4>>* a) { carried_ = a; }
 
     //- Particle i is a stray that waits for the next refresh
     bool isStray(std::size_t i) const { return stray_[i] != 0; }
