@@ -117,6 +117,18 @@ struct ParticleState
     int material = 0;
 };
 
+//- One way a saved state differs from the setup of the engine it is restored
+//  into (Engine::restore).
+struct StateDifference
+{
+    std::string what;    //!< e.g. "material 'sand' youngsModulus"
+    std::string saved;   //!< its value in the state
+    std::string given;   //!< its value in the engine's setup
+    //- true: it cannot change under the particles that the state holds, and the
+    //  state is not restored; false: the setup's value is taken
+    bool refused = false;
+};
+
 class Engine
 {
 public:
@@ -396,7 +408,24 @@ public:
     void save(std::ostream& os) const;
     void load(std::istream& is);
 
+    //- Restore a saved state into an engine that has been set up anew
+    //  (materials, pairs, walls, settings, gravity): the particles, their
+    //  contact histories, the wall contacts and the walls' displacement come
+    //  from the state; the setup is kept where it may change under them
+    //  (time-step rules, settings, pair properties, wall materials and
+    //  velocities, materials that no particle of the state is made of,
+    //  gravity). Materials are matched by name. Refused: a material of the
+    //  state's particles that is missing or whose E, nu or rho differ, and
+    //  walls that are not the state's (other patches or triangles). Returns
+    //  every difference; if any is refused the engine is left as it was.
+    std::vector<StateDifference> restore(std::istream& is);
+
 private:
+    //- The stream's state into this engine, as saved (load)
+    void read(std::istream& is);
+    //- Become e, keeping what is not part of a state (hooks, registered arrays)
+    void adopt(Engine&& e);
+
     // One neighbour of particle i (half list: each pair once, j > i) and the
     // tangential displacement of the pair (float: 12 bytes instead of 24).
     struct Neighbour

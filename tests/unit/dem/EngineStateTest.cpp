@@ -37,6 +37,66 @@ Engine scene(std::uint64_t seed)
     return eng;
 }
 
+//- The setup of scene() without its particles, as a restarted case builds it
+//  from its dictionary: materials possibly in another order or changed
+struct CaseSetup
+{
+    bool steelFirst = false;
+    double particleE = 1e7;
+    double steelE = 2e8;
+    double friction = 0.5;
+    std::string particleName = "p";
+    int boxDivisions = 2;
+    bool collisions = true;
+    int stepsPerContact = 20;
+};
+
+Engine setUp(const CaseSetup& c)
+{
+    EngineSettings es;
+    es.particleCollisions = c.collisions;
+    es.timeStep.stepsPerContact = c.stepsPerContact;
+    Engine eng(es);
+    int m = -1, s = -1;
+    if (c.steelFirst) s = eng.addMaterial({"steel", c.steelE, 0.3, 7800});
+    m = eng.addMaterial({c.particleName, c.particleE, 0.3, 2500});
+    if (!c.steelFirst) s = eng.addMaterial({"steel", c.steelE, 0.3, 7800});
+    eng.setPairProperties(m, m, {0.5, c.friction});
+    PairProperties ps{0.7, 0.3};
+    ps.rolling = RollingLaw::ConstantTorque;
+    ps.rollingFriction = 0.05;
+    eng.setPairProperties(m, s, ps);
+    demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, c.boxDivisions);
+    eng.setGravity({0, 0, -9.81});
+    eng.setTimeStep(1e-5);
+    return eng;
+}
+
+std::vector<std::string> whats(const std::vector<StateDifference>& d, bool refused)
+{
+    std::vector<std::string> w;
+    for (const StateDifference& k : d)
+    {
+        if (k.refused == refused) w.push_back(k.what);
+    }
+    return w;
+}
+
+void expectSameParticles(const Engine& a, const Engine& b)
+{
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.ids()[i], b.ids()[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+            ASSERT_EQ(a.positions()[i][d], b.positions()[i][d]);
+            ASSERT_EQ(a.velocities()[i][d], b.velocities()[i][d]);
+            ASSERT_EQ(a.angularVelocities()[i][d], b.angularVelocities()[i][d]);
+        }
+    }
+}
+
 } // namespace
 
 TEST(EngineState, RandomInsertionHasNoOverlaps)
@@ -148,4 +208,130 @@ TEST(EngineState, MemoryPerParticleIsReported)
     std::printf("memory: %.1f bytes per particle (300 particles, dilute)\n", perParticle);
     EXPECT_GT(perParticle, 200);  // at least the per-particle arrays
     EXPECT_LT(perParticle, 400);
+}
+
+
+// Restored into the same setup, with the materials in another order: no
+// difference, and the run goes on bit for bit (the particles' material index
+// is mapped by name).
+TEST(EngineState, RestoreIntoTheSameSetupContinuesExactly)
+{
+    Engine a = scene(5);
+    a.run(1500);
+    std::stringstream buf;
+    a.save(buf);
+    std::vector<Engine> b;
+    for (const bool steelFirst : {false, true})
+    {
+        std::stringstream in(buf.str());
+        CaseSetup c;
+        c.steelFirst = steelFirst;
+        b.push_back(setUp(c));
+        const std::vector<StateDifference> d = b.back().restore(in);
+        EXPECT_TRUE(d.empty()) << d.size() << " differences, the first: " << d[0].what;
+        EXPECT_EQ(b.back().materialIndex()[0], steelFirst ? 1 : 0);
+    }
+    a.run(700);
+    for (Engine& e : b)
+    {
+        e.run(700);
+        expectSameParticles(a, e);
+        EXPECT_EQ(a.time(), e.time());
+        EXPECT_EQ(a.wallContacts().size(), e.wallContacts().size());
+        EXPECT_EQ(a.pairHistories().size(), e.pairHistories().size());
+    }
+}
+
+// What may change is taken and reported: a pair's friction, the steps per
+// contact, the wall material's modulus (no particle is made of it), gravity.
+TEST(EngineState, RestoreTakesWhatMayChange)
+{
+    Engine a = scene(5);
+    a.run(1500);
+    std::stringstream buf;
+    a.save(buf);
+    CaseSetup c;
+    c.friction = 0.3;
+    c.stepsPerContact = 40;
+    c.steelE = 4e8;
+    Engine b = setUp(c);
+    b.setGravity({0, 0, -5});
+    const std::vector<StateDifference> d = b.restore(buf);
+    EXPECT_TRUE(whats(d, true).empty());
+    const std::vector<std::string> expected
+        {"stepsPerContact", "gravity", "material 'steel' youngsModulus", "pair (p p) friction"};
+    EXPECT_EQ(whats(d, false), expected);
+    for (const StateDifference& k : d)
+    {
+        if (k.what == "pair (p p) friction") { EXPECT_EQ(k.saved, "0.5"); EXPECT_EQ(k.given, "0.3"); }
+    }
+    EXPECT_EQ(b.size(), a.size());
+    EXPECT_EQ(b.time(), a.time());
+    EXPECT_EQ(b.materials().pair(0, 0).friction, 0.3);
+    EXPECT_EQ(b.materials()[1].youngsModulus, 4e8);
+    EXPECT_EQ(b.timeStepRules().stepsPerContact, 40);
+    EXPECT_EQ(b.gravity().z(), -5);
+    // The new rule holds: the step of the state is too long for 40 steps per
+    // contact
+    EXPECT_THROW(b.run(1), Error);
+    b.setTimeStep(4e-6);
+    b.run(200);
+}
+
+// Refused, and the engine left as it was: the modulus of the particles'
+// material, a material of the particles that is missing, walls that are not
+// the state's.
+TEST(EngineState, RestoreRefusesWhatMayNotChange)
+{
+    Engine a = scene(5);
+    a.run(500);
+    std::stringstream buf;
+    a.save(buf);
+    struct Case { CaseSetup c; std::string refused; };
+    CaseSetup e2; e2.particleE = 2e7;
+    CaseSetup renamed; renamed.particleName = "sand";
+    CaseSetup walls; walls.boxDivisions = 3;
+    for (const Case& k : {Case{e2, "material 'p' youngsModulus"},
+                          Case{renamed, "material 'p'"},
+                          Case{walls, "walls"}})
+    {
+        std::stringstream in(buf.str());
+        Engine b = setUp(k.c);
+        const double t0 = b.time();
+        const std::vector<StateDifference> d = b.restore(in);
+        const std::vector<std::string> r = whats(d, true);
+        ASSERT_EQ(r.size(), 1u) << k.refused;
+        EXPECT_EQ(r[0], k.refused);
+        EXPECT_EQ(b.size(), 0u);
+        EXPECT_EQ(b.time(), t0);
+    }
+}
+
+// Whether particles collide is part of the state (and the setup's is taken).
+TEST(EngineState, ParticleCollisionsAreSavedAndRestored)
+{
+    EngineSettings es;
+    es.particleCollisions = false;
+    Engine a(es);
+    a.addMaterial({"p", 1e7, 0.3, 2500});
+    a.setTimeStep(1e-5);
+    std::stringstream buf;
+    a.save(buf);
+    Engine b;
+    b.load(buf);
+    EXPECT_FALSE(b.settings().particleCollisions);
+
+    Engine big = scene(5);
+    big.run(300);
+    std::stringstream buf2;
+    big.save(buf2);
+    CaseSetup c;
+    c.collisions = false;
+    Engine d = setUp(c);
+    const std::vector<std::string> w = whats(d.restore(buf2), false);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0], "particleCollisions");
+    EXPECT_FALSE(d.settings().particleCollisions);
+    d.run(300);   // without pair properties being needed or lists of pairs
+    EXPECT_TRUE(d.pairHistories().empty());
 }
