@@ -11,6 +11,13 @@ Description
     contact histories), the mass book-keeping, the cell of every particle (a
     restart locates them exactly as the uninterrupted run did: a point on a
     face belongs to either cell), the injectors' state and the erosion sums.
+    Beside it, demProperties: the case dictionary the state was written with.
+
+    Written to temporary names and renamed, after the time's fields: a time
+    with a state is complete. A restart compares the state and its
+    dictionary with constant/demProperties: what may change is taken with a
+    log line per change, what may not is refused naming each difference
+    (doc/demProperties.md, "Restarts").
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +39,9 @@ class cloudState
 {
     const fvMesh& mesh_;
 
+    //- Log the keywords of dict that differ from the state's copy
+    void compareDictionary(const dictionary& dict) const;
+
 public:
 
     //- What the state holds
@@ -42,6 +52,8 @@ public:
         particleCells& cells;
         PtrList<particleInjector>& injectors;
         wallErosion& erosion;
+        //- constant/demProperties
+        const dictionary& dict;
     };
 
     explicit cloudState(const fvMesh& mesh) : mesh_(mesh) {}
@@ -49,8 +61,10 @@ public:
     //- The state file of a time
     fileName file(const word& timeName) const;
 
-    //- A state to restart from at the current time
-    bool found() const { return isFile(file(mesh_.time().timeName())); }
+    //- A state to restart from at the current time. Stops with a message if
+    //  the time has particles but no state (its write was interrupted), or
+    //  if the state was written by another decomposition.
+    bool found() const;
 
     //- Read the state of the current time
     void read(const parts& p) const;

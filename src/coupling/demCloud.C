@@ -152,7 +152,11 @@ void demCloud::setUp()
 
 cloudState::parts demCloud::stateParts()
 {
-    return {engine_, report_.totals(), cells_, sources_.injectors(), *erosion_};
+    return
+    {
+        engine_, report_.totals(), cells_, sources_.injectors(), *erosion_,
+        settings_.dict()
+    };
 }
 
 
@@ -603,6 +607,14 @@ void demCloud::write()
     if (migration_)
     {
         report_.reportBalance(engine_, *migration_);
+    }
+}
+
+
+void demCloud::writeState()
+{
+    if (migration_)
+    {
         // The state holds the owned particles only
         migration_->dropGhosts();
     }

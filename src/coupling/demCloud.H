@@ -165,9 +165,13 @@ public:
 
     // Output
 
-        //- Write the erosion fields' values, the particles and the restart
-        //  state (call before runTime.write() at write times)
+        //- Write the erosion fields' values and the particles (call before
+        //  runTime.write() at write times)
         void write();
+
+        //- Write the restart state (call after runTime.write() at write
+        //  times: a time with a state is complete)
+        void writeState();
 
         //- Summary at the end of the run
         void summary() const;

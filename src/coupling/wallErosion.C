@@ -4,6 +4,9 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallErosion.H"
+#include "erosion/Error.hpp"
+
+#include <limits>
 #include "calculatedFvPatchFields.H"
 #include "checkedDictionary.H"
 
@@ -369,6 +372,7 @@ void wallErosion::reportServiceLife
 
 void wallErosion::writeState(std::ostream& os) const
 {
+    os << "erosion " << (accumulator_ ? 1 : 0) << "\n";
     if (accumulator_)
     {
         accumulator_->writeState(os);
@@ -382,7 +386,30 @@ void wallErosion::writeState(std::ostream& os) const
 
 void wallErosion::readState(std::istream& is)
 {
-    if (accumulator_)
+    std::string tag;
+    int had = 0;
+    is >> tag >> had;
+    if (!is || tag != "erosion")
+    {
+        throw erosion::Error
+        (
+            "the restart state's erosion block is missing or damaged (read '"
+          + tag + "')"
+        );
+    }
+    if (accumulator_ && !had)
+    {
+        Info<< "demCloud: restart: erosion was off when the state was"
+            << " written: the erosion sums begin at the restart time" << endl;
+    }
+    else if (!accumulator_ && had)
+    {
+        Info<< "demCloud: restart: erosion is now off: the state's erosion"
+            << " sums are not carried on" << endl;
+        is.ignore(std::numeric_limits<std::streamsize>::max());
+        is.clear();
+    }
+    else if (accumulator_)
     {
         accumulator_->readState(is);
         if (statistics_)

@@ -140,7 +140,9 @@ int main(int argc, char *argv[])
 
         // erosion/statistics/stopAt met: write this time and end
         const bool stopNow = cloud.valid() && cloud->stopRequested();
-        if (cloud.valid() && (runTime.writeTime() || stopNow))
+        const bool cloudWrites =
+            cloud.valid() && (runTime.writeTime() || stopNow);
+        if (cloudWrites)
         {
             cloud->write();
         }
@@ -152,6 +154,12 @@ int main(int argc, char *argv[])
         else
         {
             runTime.write();
+        }
+
+        if (cloudWrites)
+        {
+            // Last: a time with a restart state is complete
+            cloud->writeState();
         }
 
         runTime.printExecutionTime(Info);
