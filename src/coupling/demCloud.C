@@ -56,6 +56,7 @@ demCloud::demCloud
     fluid_(U, p, alphac, g, rhoF, muF, settings_.couplingSettings()),
     report_(U.mesh(), walls_),
     state_(U.mesh()),
+    hdf5_(U.mesh()),
     courant_(0)
 {
     engine_.setGravity(dem::Vec3(g.value().x(), g.value().y(), g.value().z()));
@@ -604,6 +605,10 @@ void demCloud::write()
     );
     erosion_->reportStatistics();
     writeParticles();
+    if (settings_.writeHDF5())
+    {
+        hdf5_.write(engine_);
+    }
     if (migration_)
     {
         report_.reportBalance(engine_, *migration_);

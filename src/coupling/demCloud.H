@@ -38,6 +38,7 @@ Description
 #include "fluidCoupling.H"
 #include "particleMigration.H"
 #include "cloudState.H"
+#include "hdf5Particles.H"
 #include "cloudReport.H"
 #include "dem/Engine.hpp"
 
@@ -63,6 +64,7 @@ private:
     fluidCoupling fluid_;
     cloudReport report_;
     cloudState state_;
+    hdf5Particles hdf5_;
     std::unique_ptr<wallErosion> erosion_;
     //- Decomposed runs only
     std::unique_ptr<particleMigration> migration_;

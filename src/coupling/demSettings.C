@@ -68,16 +68,24 @@ demSettings::demSettings(const fvMesh& mesh)
     ),
     dtRequested_(0),
     multirate_(false),
-    logInterval_(1)
+    logInterval_(1),
+    writeHDF5_(true)
 {
     cd::checkKeywords
     (
         dict_,
         {
             "particleMaterials", "wallMaterials", "walls", "interactions",
-            "injection", "coupling", "erosion", "timeStep", "logInterval"
+            "injection", "coupling", "erosion", "timeStep", "logInterval",
+            "output"
         }
     );
+    if (dict_.found("output"))
+    {
+        const dictionary& o = dict_.subDict("output");
+        cd::checkKeywords(o, {"hdf5"});
+        writeHDF5_ = o.getOrDefault<bool>("hdf5", true);
+    }
     logInterval_ =
         dict_.found("logInterval")
       ? cd::getLabel(dict_, "logInterval", 1, labelMax)

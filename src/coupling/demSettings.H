@@ -108,6 +108,9 @@ private:
         scalar dtRequested_;
         bool multirate_;
         label logInterval_;
+
+        //- output/hdf5: the particles also in HDF5/ (hdf5Particles)
+        bool writeHDF5_;
         coupling coupling_;
         erosion erosion_;
 
@@ -157,6 +160,9 @@ public:
         //- Each particle at the step its situation needs (timeStep/multirate)
         bool multirate() const { return multirate_; }
         label logInterval() const { return logInterval_; }
+
+        //- Whether the particles are also written to HDF5/
+        bool writeHDF5() const { return writeHDF5_; }
         const struct coupling& couplingSettings() const { return coupling_; }
         const struct erosion& erosionSettings() const { return erosion_; }
 
