@@ -15,6 +15,7 @@ cloudReport::cloudReport(const fvMesh& mesh, const demWalls& walls)
     mesh_(mesh),
     walls_(walls),
     seconds_{{0, 0, 0, 0}},
+    erosionSeconds_(0),
     particleSteps_(0),
     globalSteps_(0),
     nSubStepsAll_(0),
@@ -76,18 +77,21 @@ void cloudReport::subStep(const dem::Engine& engine, const label moved)
 }
 
 
-void cloudReport::openTotalsFile(const wallErosion& erosion)
+void cloudReport::openErosionFiles(const wallErosion& erosion)
 {
-    if (!Pstream::master())
+    if (!Pstream::master() || !erosion.active())
     {
         return;
     }
-    const fileName dir = mesh_.time().globalPath()/"postProcessing"/"demCloud";
-    mkDir(dir);
-    totalsFile_.reset
+    // named by the run's start time, as OpenFOAM's function objects do
+    const Time& rt = mesh_.time();
+    const fileName dir
     (
-        new OFstream(dir/("erosionTotals_" + mesh_.time().timeName() + ".dat"))
+        rt.globalPath()/"postProcessing"/"demErosion"
+       /rt.timeName(rt.startTime().value())
     );
+    mkDir(dir);
+    totalsFile_.reset(new OFstream(dir/"erosionTotals.dat"));
     OFstream& os = totalsFile_();
     os  << "# time particles massInjected massLeft";
     for (label wi = 0; wi < walls_.size(); ++wi)
@@ -99,10 +103,29 @@ void cloudReport::openTotalsFile(const wallErosion& erosion)
             << " " << n << ":wallImpacts";
     }
     os  << nl;
+
+    patchFiles_.setSize(walls_.size());
+    for (label wi = 0; wi < walls_.size(); ++wi)
+    {
+        patchFiles_.set(wi, new OFstream(dir/(walls_.name(wi) + ".dat")));
+        OFstream& ps = patchFiles_[wi];
+        ps  << "# Erosion of the wall patch " << walls_.name(wi)
+            << " at the end of every CFD step (its totals: erosionTotals.dat)"
+            << nl
+            << "# maxDepth: the deepest face's depth [m] and x y z its centre"
+            << " [m] ((0 0 0) while no face has eroded)" << nl
+            << "# meanRate over the patch's area, peakRate at its fastest face"
+            << " [kg/m2/s], averaged from erosion/rateWindowStart on (zero"
+            << " before)" << nl
+            << "# Time"
+            << " maxDepthSIEM x y z maxDepthFinnie x y z"
+            << " meanRateSIEM peakRateSIEM meanRateFinnie peakRateFinnie"
+            << nl;
+    }
 }
 
 
-void cloudReport::writeTotals
+void cloudReport::writeErosion
 (
     const dem::Engine& engine,
     const wallErosion& erosion
@@ -125,16 +148,40 @@ void cloudReport::writeTotals
     const label nP = returnReduce(label(engine.ownedCount()), sumOp<label>());
     const scalar mIn = returnReduce(totals_.massInjected, sumOp<scalar>());
     const scalar mOut = returnReduce(totals_.massLeft, sumOp<scalar>());
-    if (Pstream::master() && totalsFile_.valid())
+    List<wallErosion::patchExtremes> ext(walls_.size());
+    forAll(ext, wi)
     {
-        OFstream& os = totalsFile_();
-        os  << mesh_.time().value() << " " << nP << " " << mIn << " " << mOut;
-        for (const scalarList& t : totals)
+        ext[wi] = erosion.extremes(wi);
+    }
+    if (!Pstream::master() || !totalsFile_.valid())
+    {
+        return;
+    }
+    const scalar t = mesh_.time().value();
+    OFstream& os = totalsFile_();
+    os  << t << " " << nP << " " << mIn << " " << mOut;
+    for (const scalarList& tw : totals)
+    {
+        for (const scalar x : tw) os << " " << x;
+    }
+    os  << nl;
+    os.flush();
+    forAll(ext, wi)
+    {
+        const wallErosion::patchExtremes& e = ext[wi];
+        OFstream& ps = patchFiles_[wi];
+        ps  << t;
+        for (label m = 0; m < 2; ++m)
         {
-            for (const scalar x : t) os << " " << x;
+            ps  << " " << e.depth[m] << " " << e.at[m].x() << " "
+                << e.at[m].y() << " " << e.at[m].z();
         }
-        os  << nl;
-        os.flush();
+        for (label m = 0; m < 2; ++m)
+        {
+            ps  << " " << e.meanRate[m] << " " << e.peakRate[m];
+        }
+        ps  << nl;
+        ps.flush();
     }
 }
 
@@ -305,6 +352,12 @@ void cloudReport::summary
             << " s, fluid forces and injection "
             << slowest(seconds_[int(part::forces)])
             << " s, cell search " << slowest(seconds_[int(part::locate)]) << " s";
+        if (erosion.active())
+        {
+            // outside the particle-steps' time: filled and written every step
+            Info<< ", erosion fields and files "
+                << slowest(erosionSeconds_) << " s";
+        }
         if (migration)
         {
             summaryMigration(*migration);

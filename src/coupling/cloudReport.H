@@ -7,9 +7,18 @@ Class
 
 Description
     What the cloud tells its user: the mass book-keeping (injected, left,
-    per patch), the log line of a CFD step, the per-patch erosion totals in
-    postProcessing/demCloud/erosionTotals_<startTime>.dat, the per-processor
-    balance at write times, and the summary with the timers at the end.
+    per patch), the log line of a CFD step, the erosion of every CFD step in
+    postProcessing/demErosion/<startTime>/ (as OpenFOAM's function objects
+    write theirs: a restart opens the folder of its own start time):
+
+        erosionTotals.dat   particles, masses in and out, and every wall
+                            patch's totals (shear impact energy, SIEM and
+                            Finnie volumes, impacts)
+        <patch>.dat         the patch's deepest face of each model (depth
+                            and centre) and its mean and peak rates
+
+    the per-processor balance at write times, and the summary with the
+    timers at the end.
 
 \*---------------------------------------------------------------------------*/
 
@@ -59,6 +68,8 @@ private:
     const demWalls& walls_;
     massTotals totals_;
     std::array<scalar, 4> seconds_;
+    //- Filling the erosion fields and writing their files, every CFD step
+    scalar erosionSeconds_;
     //- Particle-steps and sub-steps (this processor)
     scalar particleSteps_;
     //- What one global DEM step would have taken (every owned particle at
@@ -68,6 +79,8 @@ private:
     //- Largest wall overlap over the radius in the last CFD step
     scalar maxOverlapRatio_;
     autoPtr<OFstream> totalsFile_;
+    //- <patch>.dat of every DEM wall patch (master)
+    PtrList<OFstream> patchFiles_;
 
     //- The summary's lines of a decomposed run
     void summaryMigration(const particleMigration& migration) const;
@@ -87,6 +100,7 @@ public:
         void injected(scalar mass);
         void left(label patchi, scalar mass);
         void time(part p, scalar seconds) { seconds_[int(p)] += seconds; }
+        void erosionTime(scalar seconds) { erosionSeconds_ += seconds; }
         //- A sub-step done, its wall contacts; moved: the particles that
         //  stepped (multirate; -1: all owned)
         void subStep(const dem::Engine& engine, label moved = -1);
@@ -94,11 +108,13 @@ public:
 
     // Output
 
-        //- Open the totals file (master) with its header
-        void openTotalsFile(const wallErosion& erosion);
+        //- Open the files of postProcessing/demErosion/<startTime>/ (master)
+        //  with their headers, when erosion is on
+        void openErosionFiles(const wallErosion& erosion);
 
-        //- A line of the totals file (collective)
-        void writeTotals(const dem::Engine& engine, const wallErosion& erosion);
+        //- A line of each erosion file, from the erosion fields as filled at
+        //  the end of this CFD step (collective)
+        void writeErosion(const dem::Engine& engine, const wallErosion& erosion);
 
         //- The log lines of a CFD step (collective)
         void logStep

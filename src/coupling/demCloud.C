@@ -91,7 +91,12 @@ demCloud::demCloud
         fluid_.updateVoidFraction(engine_, cells_);
         fluid_.updateMeanDiameter(engine_, cells_);
     }
-    report_.openTotalsFile(*erosion_);
+    // the erosion fields current from the start time on
+    erosion_->updateFields
+    (
+        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
+    );
+    report_.openErosionFiles(*erosion_);
 
     Info<< "demCloud: " << nParticles() << " particles, "
         << walls_.size() << " wall patches, "
@@ -328,7 +333,13 @@ void demCloud::evolveSteps()
     erosion_->startRateWindowIfDue(runTime.value(), halo);
     stopRequested_ = erosion_->updateStatistics(runTime.value(), halo) || stopRequested_;
 
-    report_.writeTotals(engine_, *erosion_);
+    // the erosion fields current at every step: function objects of
+    // system/controlDict sample them, the files of postProcessing/demErosion
+    // are written from them
+    const auto e0 = steadyClock::now();
+    erosion_->updateFields(runTime.value(), halo);
+    report_.writeErosion(engine_, *erosion_);
+    report_.erosionTime(seconds(e0, steadyClock::now()));
     if (runTime.timeIndex() % settings_.logInterval() == 0)
     {
         report_.logStep
@@ -594,10 +605,7 @@ void demCloud::evolve()
 
 void demCloud::write()
 {
-    erosion_->updateFields
-    (
-        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
-    );
+    // the erosion fields were filled at the end of the step (evolve)
     erosion_->reportStatistics();
     writeParticles();
     if (migration_)

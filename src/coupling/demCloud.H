@@ -165,8 +165,10 @@ public:
 
     // Output
 
-        //- Write the erosion fields' values, the particles and the restart
-        //  state (call before runTime.write() at write times)
+        //- The erosion statistics' table, the particles and the restart
+        //  state (call before runTime.write() at write times; the erosion
+        //  fields, filled at the end of every step, are written with the
+        //  time)
         void write();
 
         //- Summary at the end of the run

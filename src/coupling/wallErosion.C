@@ -15,6 +15,42 @@ namespace
 //- A time within this relative round-off below rateWindowStart reaches it
 constexpr scalar windowStartRoundOff = 1e-12;
 
+//- The largest of the values v (of the faces at the centres Cf of this
+//  processor) over the processors, and the centre of its face on the
+//  processor that holds it (the lowest-numbered one of equal values); zero
+//  and (0 0 0) when no value is above zero (collective)
+std::pair<scalar, point> largestOverProcessors
+(
+    const UList<scalar>& v,
+    const UList<point>& Cf
+)
+{
+    scalar top = 0;
+    point at(Zero);
+    forAll(v, f)
+    {
+        if (v[f] > top)
+        {
+            top = v[f];
+            at = Cf[f];
+        }
+    }
+    List<scalar> tops(Pstream::nProcs(), Zero);
+    List<point> ats(Pstream::nProcs(), Zero);
+    tops[Pstream::myProcNo()] = top;
+    ats[Pstream::myProcNo()] = at;
+    Pstream::gatherList(tops);
+    Pstream::gatherList(ats);
+    Pstream::scatterList(tops);
+    Pstream::scatterList(ats);
+    label best = 0;
+    forAll(tops, p)
+    {
+        if (tops[p] > tops[best]) best = p;
+    }
+    return {tops[best], ats[best]};
+}
+
 } // End anonymous namespace
 
 
@@ -197,6 +233,46 @@ void wallErosion::updateFields(scalar t, const processorHalo* halo)
 }
 
 
+const volScalarField& wallErosion::field(const word& name) const
+{
+    forAll(fields_, fi)
+    {
+        if (fields_[fi].name() == name)
+        {
+            return fields_[fi];
+        }
+    }
+    FatalErrorInFunction
+        << "no erosion field " << name << abort(FatalError);
+    return fields_[0];
+}
+
+
+wallErosion::patchExtremes wallErosion::extremes(label wi) const
+{
+    patchExtremes e;
+    const label patchi = walls_.patches()[wi];
+    const fvPatch& fp = mesh_.boundary()[patchi];
+    const char* models[2] = {"SIEM", "Finnie"};
+    const scalar area = gSum(fp.magSf());
+    for (label m = 0; m < 2; ++m)
+    {
+        const auto deepest = largestOverProcessors
+        (
+            field(word("erosionDepth") + models[m]).boundaryField()[patchi],
+            fp.Cf()
+        );
+        e.depth[m] = deepest.first;
+        e.at[m] = deepest.second;
+        const scalarField& rate =
+            field(word("erosionRate") + models[m]).boundaryField()[patchi];
+        e.meanRate[m] = area > 0 ? gSum(rate*fp.magSf())/area : 0;
+        e.peakRate[m] = max(gMax(rate), scalar(0));
+    }
+    return e;
+}
+
+
 void wallErosion::startRateWindowIfDue(scalar t, const processorHalo* halo)
 {
     // The baseline of the rates is the erosion at the window's start: taken
@@ -307,33 +383,21 @@ void wallErosion::reportServiceLife
         for (label m = 0; m < 2; ++m)
         {
             // the fastest face over the processors, and where it is
-            scalar top = 0;
-            point at(Zero);
-            for (label f = 0; f < walls_.nLocalFaces(wi); ++f)
-            {
-                if (rates[m][wi][f] > top)
-                {
-                    top = rates[m][wi][f];
-                    at = fp.Cf()[f];
-                }
-            }
-            List<scalar> tops(Pstream::nProcs(), Zero);
-            List<point> ats(Pstream::nProcs(), Zero);
-            tops[Pstream::myProcNo()] = top;
-            ats[Pstream::myProcNo()] = at;
-            Pstream::gatherList(tops);
-            Pstream::gatherList(ats);
-            label best = 0;
-            forAll(tops, p)
-            {
-                if (tops[p] > tops[best]) best = p;
-            }
+            const auto fastest = largestOverProcessors
+            (
+                UList<scalar>
+                (
+                    rates[m][wi].data(), walls_.nLocalFaces(wi)
+                ),
+                fp.Cf()
+            );
             if (m == 1) Info<< ";";
-            if (tops[best] > 0)
+            if (fastest.first > 0)
             {
-                Info<< " " << names[m] << " " << allowance*rho/tops[best]/year
-                    << " years at the fastest face (" << tops[best]
-                    << " kg/m2/s at " << ats[best] << ")";
+                Info<< " " << names[m] << " "
+                    << allowance*rho/fastest.first/year
+                    << " years at the fastest face (" << fastest.first
+                    << " kg/m2/s at " << fastest.second << ")";
             }
             else
             {

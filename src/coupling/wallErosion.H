@@ -55,6 +55,20 @@ public:
     //- The fields, in the order they are written
     static const std::vector<fieldSpec>& fieldSpecs();
 
+    //- A wall patch's deepest faces and rates, from the fields: [0] SIEM,
+    //  [1] Finnie
+    struct patchExtremes
+    {
+        //- The deepest face's depth [m] and centre (the processor owning
+        //  it); (0 0 0) while no face has eroded
+        scalar depth[2];
+        point at[2];
+        //- The rates over the patch's area and at its fastest face
+        //  [kg/m2/s]; zero before the averaging window begins
+        scalar meanRate[2];
+        scalar peakRate[2];
+    };
+
 private:
 
     const fvMesh& mesh_;
@@ -62,6 +76,9 @@ private:
     std::unique_ptr<erosion::ErosionAccumulator> accumulator_;
     scalar rateWindowStart_;
     PtrList<volScalarField> fields_;
+
+    //- The field of fieldSpecs() named name
+    const volScalarField& field(const word& name) const;
     //- Batch-means intervals of the rates (erosion/statistics), if asked for
     std::unique_ptr<erosionStatistics> statistics_;
 
@@ -85,6 +102,10 @@ public:
     //- Fill the fields' wall-patch values for time t (collective in a
     //  decomposed run: halo non-null)
     void updateFields(scalar t, const processorHalo* halo);
+
+    //- The deepest faces and the rates of engine patch wi, from the fields
+    //  as last filled (collective: reduced over the processors)
+    patchExtremes extremes(label wi) const;
 
     //- Start the averaging window of the rates at time t when t has
     //  reached erosion/rateWindowStart and it has not begun yet; the
