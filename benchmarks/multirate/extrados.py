@@ -8,8 +8,10 @@ from paraview.simple import OpenFOAMReader, CellCenters
 from paraview import servermanager
 from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tutorials", "lib"))
+import wallAngles as wa
 
-Rb = 1.5*0.0508              # bend radius of tutorials/pneumaticElbow [m]
 r = OpenFOAMReader(FileName=sys.argv[1])
 r.MeshRegions = ['patch/elbow']
 r.CellArrays = ['erosionVolumeSIEM', 'erosionVolumeFinnie']
@@ -32,8 +34,8 @@ while not it.IsDoneWithTraversal():
         v = np.array(v)
         for i in range(len(P)):
             x, y, z = P[i]
-            theta = math.degrees(math.atan2(x, Rb - z))
-            if math.hypot(x, Rb - z) <= Rb or not (0 <= theta < 90):
+            theta = wa.bendAngle(x, z)
+            if not wa.onExtrados(x, z) or not (0 <= theta < 90):
                 continue
             bins[name][int(theta // 10)] += v[i]
     it.GoToNextItem()

@@ -7,6 +7,10 @@ from paraview.simple import *
 from paraview import servermanager
 from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
+import os
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"),
+                os.path.join(os.environ.get("DEMERO_PROJECT", ""), "tutorials", "lib")]
+import wallAngles as wa
 r = OpenFOAMReader(FileName=sys.argv[1] if len(sys.argv) > 1 else 'bubblingBedTube.foam')
 r.MeshRegions = ['patch/tube']
 r.CellArrays = ['erosionVolumeSIEM', 'erosionVolumeFinnie', 'wallImpacts', 'shearImpactEnergy']
@@ -16,13 +20,12 @@ r.UpdatePipeline(t)
 cc = CellCenters(Input=r); cc.UpdatePipeline(t)
 d = servermanager.Fetch(cc)
 it = d.NewIterator(); it.InitTraversal()
-xc, zc = 0.06, 0.07
 S = np.zeros(8); F = np.zeros(8); N = np.zeros(8)
 while not it.IsDoneWithTraversal():
     b = dsa.WrapDataObject(it.GetCurrentDataObject())
     P = np.array(b.Points)
     for i in range(len(P)):
-        ang = math.degrees(math.atan2(P[i][0]-xc, -(P[i][2]-zc))) % 360   # 0 = bottom, 90 = +x side, 180 = top
+        ang = wa.tubeAngle(P[i][0], P[i][2])   # 0 = bottom, 90 = +x side, 180 = top
         k = int(ang // 45) % 8
         S[k] += b.PointData['erosionVolumeSIEM'][i]; F[k] += b.PointData['erosionVolumeFinnie'][i]; N[k] += b.PointData['wallImpacts'][i]
     it.GoToNextItem()

@@ -7,6 +7,10 @@ from paraview.simple import *
 from paraview import servermanager
 from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
+import os
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"),
+                os.path.join(os.environ.get("DEMERO_PROJECT", ""), "tutorials", "lib")]
+import wallAngles as wa
 r = OpenFOAMReader(FileName=sys.argv[1] if len(sys.argv) > 1 else 'pneumaticElbow.foam')
 r.MeshRegions = ['patch/elbow', 'patch/inletPipe', 'patch/outletPipe']
 r.CellArrays = ['erosionDepthSIEM', 'erosionDepthFinnie', 'wallImpacts', 'erosionVolumeSIEM', 'erosionVolumeFinnie']
@@ -16,7 +20,7 @@ r.UpdatePipeline(t)
 cc = CellCenters(Input=r); cc.UpdatePipeline(t)
 d = servermanager.Fetch(cc)
 it = d.NewIterator(); it.InitTraversal()
-Rb = 1.5*0.0508
+Rb = wa.ELBOW_BEND_RADIUS
 rows = []
 while not it.IsDoneWithTraversal():
     b = dsa.WrapDataObject(it.GetCurrentDataObject())
@@ -30,9 +34,9 @@ def where(p):
     x, y, z = p
     if x < 0: return "inlet pipe, %.0f mm before the bend" % (-x*1000)
     if z > Rb: return "outlet pipe, %.0f mm after the bend" % ((z-Rb)*1000)
-    theta = math.degrees(math.atan2(x, Rb - z))
+    theta = wa.bendAngle(x, z)
     rr = math.hypot(x, Rb - z)
-    side = "outer" if rr > Rb else "inner"
+    side = "outer" if wa.onExtrados(x, z) else "inner"
     return "bend at %.0f deg, %s wall (r = %.1f mm from the bend centre line %.1f)" % (theta, side, rr*1000, Rb*1000)
 for k, name in [(1, "SIEM depth"), (2, "Finnie depth")]:
     m = max(rows, key=lambda q: q[k])
@@ -42,7 +46,7 @@ bins = np.zeros(9); binsF = np.zeros(9)
 for q in rows:
     x, y, z = q[0]
     if x >= 0 and z <= Rb:
-        th = math.degrees(math.atan2(x, Rb - z)); k = min(8, int(th // 10))
+        th = wa.bendAngle(x, z); k = min(8, int(th // 10))
         bins[k] += q[4]; binsF[k] += q[5]
 print("bend volume per 10 deg: SIEM", " ".join("%.2e" % v for v in bins))
 print("bend volume per 10 deg: Finnie", " ".join("%.2e" % v for v in binsF))
@@ -50,7 +54,7 @@ print("total SIEM %.3e Finnie %.3e" % (sum(q[4] for q in rows), sum(q[5] for q i
 top = sorted(rows, key=lambda q: -q[1])[:8]
 for q in top:
     print("  SIEM depth %.3e Finnie %.3e impacts %3d  %s" % (q[1], q[2], q[3], where(q[0])))
-outer = [q for q in rows if q[0][0] >= 0 and q[0][2] <= Rb and math.hypot(q[0][0], Rb - q[0][2]) > Rb]
+outer = [q for q in rows if q[0][0] >= 0 and q[0][2] <= Rb and wa.onExtrados(q[0][0], q[0][2])]
 m = max(outer, key=lambda q: q[1])
 print("outer-wall peak SIEM depth %.3e: %s" % (m[1], where(m[0])))
 inner = [q for q in rows if q[0][0] >= 0 and q[0][2] <= Rb and math.hypot(q[0][0], Rb - q[0][2]) < Rb]

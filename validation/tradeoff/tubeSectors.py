@@ -7,8 +7,10 @@ from paraview.simple import OpenFOAMReader, CellCenters
 from paraview import servermanager
 from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tutorials", "lib"))
+import wallAngles as wa
 
-xc, zc = 0.06, 0.07          # the tube's axis (makeBlockMeshDict) [m]
 r = OpenFOAMReader(FileName=sys.argv[1])
 r.MeshRegions = ['patch/tube']
 r.CellArrays = ['erosionVolumeSIEM', 'erosionVolumeFinnie']
@@ -30,7 +32,7 @@ while not it.IsDoneWithTraversal():
             continue
         v = np.array(v)
         for i in range(len(P)):
-            ang = math.degrees(math.atan2(P[i][0] - xc, -(P[i][2] - zc))) % 360
+            ang = wa.tubeAngle(P[i][0], P[i][2])
             bins[name][int(ang // 45) % 8] += v[i]
     it.GoToNextItem()
 for name, v in bins.items():
