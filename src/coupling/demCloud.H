@@ -167,8 +167,9 @@ public:
 
     // Output
 
-        //- Write the erosion fields' values and the particles (call before
-        //  runTime.write() at write times)
+        //- The erosion statistics' table and the particles (call before
+        //  runTime.write() at write times; the erosion fields, filled at the
+        //  end of every step, are written with the time)
         void write();
 
         //- Write the restart state (call after runTime.write() at write
