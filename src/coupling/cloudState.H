@@ -13,6 +13,13 @@ Description
     face belongs to either cell), the injectors' state, the erosion sums and,
     with turbulent dispersion, each particle's eddy (a state without them,
     written by a run without dispersion, gives every particle a new eddy).
+    Beside it, demProperties: the case dictionary the state was written with.
+
+    Written to temporary names and renamed, after the time's fields: a time
+    with a state is complete. A restart compares the state and its
+    dictionary with constant/demProperties: what may change is taken with a
+    log line per change, what may not is refused naming each difference
+    (doc/demProperties.md, "Restarts").
 
 \*---------------------------------------------------------------------------*/
 
@@ -35,6 +42,9 @@ class cloudState
 {
     const fvMesh& mesh_;
 
+    //- Log the keywords of dict that differ from the state's copy
+    void compareDictionary(const dictionary& dict) const;
+
 public:
 
     //- What the state holds
@@ -47,6 +57,8 @@ public:
         wallErosion& erosion;
         //- The eddies of the particles (nullptr: no dispersion)
         turbulentDispersion* dispersion;
+        //- constant/demProperties
+        const dictionary& dict;
     };
 
     explicit cloudState(const fvMesh& mesh) : mesh_(mesh) {}
@@ -54,8 +66,10 @@ public:
     //- The state file of a time
     fileName file(const word& timeName) const;
 
-    //- A state to restart from at the current time
-    bool found() const { return isFile(file(mesh_.time().timeName())); }
+    //- A state to restart from at the current time. Stops with a message if
+    //  the time has particles but no state (its write was interrupted), or
+    //  if the state was written by another decomposition.
+    bool found() const;
 
     //- Read the state of the current time
     void read(const parts& p) const;

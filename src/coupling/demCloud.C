@@ -61,6 +61,7 @@ demCloud::demCloud
     ),
     report_(U.mesh(), walls_),
     state_(U.mesh()),
+    hdf5_(U.mesh()),
     courant_(0)
 {
     engine_.setGravity(dem::Vec3(g.value().x(), g.value().y(), g.value().z()));
@@ -96,7 +97,12 @@ demCloud::demCloud
         fluid_.updateVoidFraction(engine_, cells_);
         fluid_.updateMeanDiameter(engine_, cells_);
     }
-    report_.openTotalsFile(*erosion_);
+    // the erosion fields current from the start time on
+    erosion_->updateFields
+    (
+        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
+    );
+    report_.openErosionFiles(*erosion_);
 
     Info<< "demCloud: " << nParticles() << " particles, "
         << walls_.size() << " wall patches, "
@@ -162,7 +168,8 @@ cloudState::parts demCloud::stateParts()
     return
     {
         engine_, report_.totals(), cells_, sources_.injectors(), *erosion_,
-        dispersion_.on() ? &dispersion_ : nullptr
+        dispersion_.on() ? &dispersion_ : nullptr,
+        settings_.dict()
     };
 }
 
@@ -339,7 +346,13 @@ void demCloud::evolveSteps()
     erosion_->startRateWindowIfDue(runTime.value(), halo);
     stopRequested_ = erosion_->updateStatistics(runTime.value(), halo) || stopRequested_;
 
-    report_.writeTotals(engine_, *erosion_);
+    // the erosion fields current at every step: function objects of
+    // system/controlDict sample them, the files of postProcessing/demErosion
+    // are written from them
+    const auto e0 = steadyClock::now();
+    erosion_->updateFields(runTime.value(), halo);
+    report_.writeErosion(engine_, *erosion_);
+    report_.erosionTime(seconds(e0, steadyClock::now()));
     if (runTime.timeIndex() % settings_.logInterval() == 0)
     {
         report_.logStep
@@ -610,15 +623,24 @@ void demCloud::evolve()
 
 void demCloud::write()
 {
-    erosion_->updateFields
-    (
-        mesh_.time().value(), migration_ ? &migration_->halo() : nullptr
-    );
+    // the erosion fields were filled at the end of the step (evolve)
     erosion_->reportStatistics();
     writeParticles();
+    if (settings_.writeHDF5())
+    {
+        hdf5_.write(engine_);
+    }
     if (migration_)
     {
         report_.reportBalance(engine_, *migration_);
+    }
+}
+
+
+void demCloud::writeState()
+{
+    if (migration_)
+    {
         // The state holds the owned particles only
         migration_->dropGhosts();
     }

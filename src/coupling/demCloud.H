@@ -39,6 +39,7 @@ Description
 #include "fluidCoupling.H"
 #include "particleMigration.H"
 #include "cloudState.H"
+#include "hdf5Particles.H"
 #include "cloudReport.H"
 #include "dem/Engine.hpp"
 
@@ -65,6 +66,7 @@ private:
     fluidCoupling fluid_;
     cloudReport report_;
     cloudState state_;
+    hdf5Particles hdf5_;
     std::unique_ptr<wallErosion> erosion_;
     //- Decomposed runs only
     std::unique_ptr<particleMigration> migration_;
@@ -167,9 +169,14 @@ public:
 
     // Output
 
-        //- Write the erosion fields' values, the particles and the restart
-        //  state (call before runTime.write() at write times)
+        //- The erosion statistics' table and the particles (call before
+        //  runTime.write() at write times; the erosion fields, filled at the
+        //  end of every step, are written with the time)
         void write();
+
+        //- Write the restart state (call after runTime.write() at write
+        //  times: a time with a state is complete)
+        void writeState();
 
         //- Summary at the end of the run
         void summary() const;
