@@ -3,32 +3,19 @@ in the case after Allrun,
     pvpython tubeErosion.py [bubblingBedTube.foam]
 Prints SIEM and Finnie volumes, their ratio and the impacts per sector at the last time."""
 import sys, math
-from paraview.simple import *
-from paraview import servermanager
-from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
 import os
 sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"),
                 os.path.join(os.environ.get("DEMERO_PROJECT", ""), "tutorials", "lib")]
 import wallAngles as wa
-r = OpenFOAMReader(FileName=sys.argv[1] if len(sys.argv) > 1 else 'bubblingBedTube.foam')
-r.MeshRegions = ['patch/tube']
-r.CellArrays = ['erosionVolumeSIEM', 'erosionVolumeFinnie', 'wallImpacts', 'shearImpactEnergy']
-r.UpdatePipelineInformation()
-t = r.TimestepValues[-1]
-r.UpdatePipeline(t)
-cc = CellCenters(Input=r); cc.UpdatePipeline(t)
-d = servermanager.Fetch(cc)
-it = d.NewIterator(); it.InitTraversal()
+import pvPatches
+t, P, A = pvPatches.faceCentres(sys.argv[1] if len(sys.argv) > 1 else 'bubblingBedTube.foam', ['tube'],
+                                ['erosionVolumeSIEM', 'erosionVolumeFinnie', 'wallImpacts', 'shearImpactEnergy'])
 S = np.zeros(8); F = np.zeros(8); N = np.zeros(8)
-while not it.IsDoneWithTraversal():
-    b = dsa.WrapDataObject(it.GetCurrentDataObject())
-    P = np.array(b.Points)
-    for i in range(len(P)):
-        ang = wa.tubeAngle(P[i][0], P[i][2])   # 0 = bottom, 90 = +x side, 180 = top
-        k = int(ang // 45) % 8
-        S[k] += b.PointData['erosionVolumeSIEM'][i]; F[k] += b.PointData['erosionVolumeFinnie'][i]; N[k] += b.PointData['wallImpacts'][i]
-    it.GoToNextItem()
+for i in range(len(P)):
+    ang = wa.tubeAngle(P[i][0], P[i][2])   # 0 = bottom, 90 = +x side, 180 = top
+    k = int(ang // 45) % 8
+    S[k] += A['erosionVolumeSIEM'][i]; F[k] += A['erosionVolumeFinnie'][i]; N[k] += A['wallImpacts'][i]
 print("t =", t)
 for k in range(8):
     print("  %3d-%3d deg from the bottom: SIEM %.3e  Finnie %.3e  ratio %.2f  impacts %d" % (45*k, 45*k+45, S[k], F[k], S[k]/F[k] if F[k] > 0 else float('nan'), N[k]))

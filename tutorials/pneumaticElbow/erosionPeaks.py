@@ -3,33 +3,17 @@
 Prints the deepest faces (SIEM and Finnie), the eroded volume of the bend per 10
 degrees along it, and the split between its outer and inner wall, at the last time."""
 import sys, math
-from paraview.simple import *
-from paraview import servermanager
-from vtk.numpy_interface import dataset_adapter as dsa
 import numpy as np
 import os
 sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lib"),
                 os.path.join(os.environ.get("DEMERO_PROJECT", ""), "tutorials", "lib")]
 import wallAngles as wa
-r = OpenFOAMReader(FileName=sys.argv[1] if len(sys.argv) > 1 else 'pneumaticElbow.foam')
-r.MeshRegions = ['patch/elbow', 'patch/inletPipe', 'patch/outletPipe']
-r.CellArrays = ['erosionDepthSIEM', 'erosionDepthFinnie', 'wallImpacts', 'erosionVolumeSIEM', 'erosionVolumeFinnie']
-r.UpdatePipelineInformation()
-t = r.TimestepValues[-1]
-r.UpdatePipeline(t)
-cc = CellCenters(Input=r); cc.UpdatePipeline(t)
-d = servermanager.Fetch(cc)
-it = d.NewIterator(); it.InitTraversal()
+import pvPatches
+names = ['erosionDepthSIEM', 'erosionDepthFinnie', 'wallImpacts', 'erosionVolumeSIEM', 'erosionVolumeFinnie']
+t, P, A = pvPatches.faceCentres(sys.argv[1] if len(sys.argv) > 1 else 'pneumaticElbow.foam',
+                                ['elbow', 'inletPipe', 'outletPipe'], names)
 Rb = wa.ELBOW_BEND_RADIUS
-rows = []
-while not it.IsDoneWithTraversal():
-    b = dsa.WrapDataObject(it.GetCurrentDataObject())
-    P = np.array(b.Points)
-    if b.PointData['erosionDepthSIEM'] is None or isinstance(b.PointData['erosionDepthSIEM'], dsa.VTKNoneArray):
-        it.GoToNextItem(); continue
-    for i in range(len(P)):
-        rows.append((P[i], b.PointData['erosionDepthSIEM'][i], b.PointData['erosionDepthFinnie'][i], b.PointData['wallImpacts'][i], b.PointData['erosionVolumeSIEM'][i], b.PointData['erosionVolumeFinnie'][i]))
-    it.GoToNextItem()
+rows = [(P[i],) + tuple(A[n][i] for n in names) for i in range(len(P))]
 def where(p):
     x, y, z = p
     if x < 0: return "inlet pipe, %.0f mm before the bend" % (-x*1000)
