@@ -12,32 +12,7 @@ using namespace dem;
 
 namespace {
 
-Engine scene(std::uint64_t seed)
-{
-    Engine eng;
-    const int m = eng.addMaterial({"p", 1e7, 0.3, 2500});
-    const int s = eng.addMaterial({"steel", 2e8, 0.3, 7800});
-    eng.setPairProperties(m, m, {0.5, 0.5});
-    PairProperties ps{0.7, 0.3};
-    ps.rolling = RollingLaw::ConstantTorque;
-    ps.rollingFriction = 0.05;
-    eng.setPairProperties(m, s, ps);
-    demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, 2);
-    RandomInsertion ins;
-    ins.boxMin = {0, 0, 0};
-    ins.boxMax = {0.02, 0.02, 0.04};
-    ins.count = 300;
-    ins.radiusMin = 8e-4;
-    ins.radiusMax = 1.2e-3;
-    ins.material = m;
-    ins.seed = seed;
-    eng.insertRandom(ins);
-    eng.setGravity({0, 0, -9.81});
-    eng.setTimeStep(1e-5);
-    return eng;
-}
-
-//- The setup of scene() without its particles, as a restarted case builds it
+//- The setup of a scene without its particles, as a restarted case builds it
 //  from its dictionary: materials possibly in another order or changed
 struct CaseSetup
 {
@@ -69,6 +44,22 @@ Engine setUp(const CaseSetup& c)
     demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, c.boxDivisions);
     eng.setGravity({0, 0, -9.81});
     eng.setTimeStep(1e-5);
+    return eng;
+}
+
+//- 300 particles dropped into a box
+Engine scene(std::uint64_t seed)
+{
+    Engine eng = setUp(CaseSetup());
+    RandomInsertion ins;
+    ins.boxMin = {0, 0, 0};
+    ins.boxMax = {0.02, 0.02, 0.04};
+    ins.count = 300;
+    ins.radiusMin = 8e-4;
+    ins.radiusMax = 1.2e-3;
+    ins.material = 0;
+    ins.seed = seed;
+    eng.insertRandom(ins);
     return eng;
 }
 
@@ -154,17 +145,7 @@ TEST(EngineState, SaveLoadContinuesExactly)
     b.load(buf);
     a.run(700);
     b.run(700);
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-    {
-        ASSERT_EQ(a.ids()[i], b.ids()[i]);
-        for (int d = 0; d < 3; ++d)
-        {
-            EXPECT_EQ(a.positions()[i][d], b.positions()[i][d]);
-            EXPECT_EQ(a.velocities()[i][d], b.velocities()[i][d]);
-            EXPECT_EQ(a.angularVelocities()[i][d], b.angularVelocities()[i][d]);
-        }
-    }
+    expectSameParticles(a, b);
     ASSERT_EQ(a.wallContacts().size(), b.wallContacts().size());
     for (std::size_t k = 0; k < a.wallContacts().size(); ++k)
     {
