@@ -194,7 +194,6 @@ void cloudState::read(const parts& p) const
     const std::vector<dem::StateDifference> diff = p.engine.restore(is);
     {
         OStringStream refused;
-        label nRefused = 0;
         for (const dem::StateDifference& d : diff)
         {
             if (d.refused)
@@ -203,7 +202,6 @@ void cloudState::read(const parts& p) const
                     << nl << "    " << d.what.c_str() << ": "
                     << d.saved.c_str() << " in the state, "
                     << d.given.c_str() << " now";
-                ++nRefused;
             }
         }
         List<string> all(Pstream::nProcs());
