@@ -23,6 +23,8 @@ struct CaseSetup
     std::string particleName = "p";
     int boxDivisions = 2;
     bool collisions = true;
+    //- false: no particle-particle pair (what a run without collisions needs)
+    bool particlePair = true;
     int stepsPerContact = 20;
 };
 
@@ -36,7 +38,7 @@ Engine setUp(const CaseSetup& c)
     if (c.steelFirst) s = eng.addMaterial({"steel", c.steelE, 0.3, 7800});
     m = eng.addMaterial({c.particleName, c.particleE, 0.3, 2500});
     if (!c.steelFirst) s = eng.addMaterial({"steel", c.steelE, 0.3, 7800});
-    eng.setPairProperties(m, m, {0.5, c.friction});
+    if (c.particlePair) eng.setPairProperties(m, m, {0.5, c.friction});
     PairProperties ps{0.7, 0.3};
     ps.rolling = RollingLaw::ConstantTorque;
     ps.rollingFriction = 0.05;
@@ -47,19 +49,25 @@ Engine setUp(const CaseSetup& c)
     return eng;
 }
 
-//- 300 particles dropped into a box
-Engine scene(std::uint64_t seed)
+//- count particles of the first particle material dropped into the box
+void drop(Engine& eng, int count, std::uint64_t seed)
 {
-    Engine eng = setUp(CaseSetup());
     RandomInsertion ins;
     ins.boxMin = {0, 0, 0};
     ins.boxMax = {0.02, 0.02, 0.04};
-    ins.count = 300;
+    ins.count = count;
     ins.radiusMin = 8e-4;
     ins.radiusMax = 1.2e-3;
     ins.material = 0;
     ins.seed = seed;
     eng.insertRandom(ins);
+}
+
+//- 300 particles dropped into a box
+Engine scene(std::uint64_t seed)
+{
+    Engine eng = setUp(CaseSetup());
+    drop(eng, 300, seed);
     return eng;
 }
 
@@ -161,48 +169,24 @@ TEST(EngineState, SaveLoadContinuesExactly)
 }
 
 // Without particle collisions no pair of particle materials needs contact
-// properties; a loaded engine keeps that setting of the caller's (it is not
-// part of the state), and continues exactly.
+// properties; a loaded engine keeps that setting (the state holds it; one of
+// format 02, without it, keeps the caller's), and continues exactly.
 TEST(EngineState, LoadKeepsParticleCollisionsOff)
 {
-    EngineSettings settings;
-    settings.particleCollisions = false;
-    const auto make = [&settings]()
-    {
-        Engine eng(settings);
-        const int m = eng.addMaterial({"p", 1e7, 0.3, 2500});
-        const int s = eng.addMaterial({"steel", 2e8, 0.3, 7800});
-        eng.setPairProperties(m, s, {0.7, 0.3});
-        demtest::addBox(eng, s, {0, 0, 0}, {0.02, 0.02, 0.04}, 2);
-        RandomInsertion ins;
-        ins.boxMin = {0, 0, 0};
-        ins.boxMax = {0.02, 0.02, 0.04};
-        ins.count = 50;
-        ins.radiusMin = 8e-4;
-        ins.radiusMax = 1.2e-3;
-        ins.material = m;
-        eng.insertRandom(ins);
-        eng.setGravity({0, 0, -9.81});
-        eng.setTimeStep(1e-5);
-        return eng;
-    };
-    Engine a = make();
+    CaseSetup c;
+    c.collisions = false;
+    c.particlePair = false;
+    Engine a = setUp(c);
+    drop(a, 50, 1);
     a.run(500);
     std::stringstream buf;
     a.save(buf);
-    Engine b(settings);
+    Engine b = setUp(c);
     b.load(buf);
     EXPECT_FALSE(b.settings().particleCollisions);
     a.run(300);
     ASSERT_NO_THROW(b.run(300));
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-    {
-        for (int d = 0; d < 3; ++d)
-        {
-            EXPECT_EQ(a.positions()[i][d], b.positions()[i][d]);
-        }
-    }
+    expectSameParticles(a, b);
 }
 
 // External force: a constant force F on a free particle gives x = F t^2/(2m)
