@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <ctime>
 #include <sstream>
@@ -140,6 +141,25 @@ int main(int argc, char** argv)
     std::printf("neighbour_pairs: %zu\nwall_contacts: %zu\nlist_builds_measured: %ld\n",
         eng.neighbourPairs().size(), eng.wallContacts().size(), eng.neighbourListBuilds() - builds0);
     std::printf("kinetic_energy: %.6g\n", eng.kineticEnergy());
+    {
+        // FNV-1a over the bits of every position and velocity: two builds
+        // that give the same state print the same figure
+        std::uint64_t h = 1469598103934665603ull;
+        const auto mix = [&h](const std::vector<dem::Vec3>& arr)
+        {
+            for (const dem::Vec3& p : arr)
+                for (int c = 0; c < 3; ++c)
+                {
+                    std::uint64_t u;
+                    const double d = p[c];
+                    std::memcpy(&u, &d, sizeof u);
+                    for (int s = 0; s < 64; s += 8) h = (h ^ ((u >> s) & 0xffu))*1099511628211ull;
+                }
+        };
+        mix(eng.positions());
+        mix(eng.velocities());
+        std::printf("state_hash: %016llx\n", static_cast<unsigned long long>(h));
+    }
     std::printf("ns_per_particle_step: %.3f\n", 1e9/rate);
     std::printf("particle_steps_per_s: %.6g\n", rate);
     std::printf("bytes_per_particle: %.1f\n", static_cast<double>(eng.memoryBytes())/n);

@@ -49,7 +49,7 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
     // summed before it is added, as a single loop would: the forces are the
     // same bit for bit as those of contactForce pair by pair.
     const std::size_t n = x_.size();
-    const Vec3* __restrict x = x_.data();
+    const double* __restrict xd = x_.data()->data();
     const double* __restrict r = r_.data();
     const std::uint16_t* __restrict cnt = nbCount_.data();
     Neighbour* __restrict nb = nb_.data();
@@ -87,15 +87,17 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
             k = static_cast<std::size_t>((*set)[idx][1]);
         }
         const std::size_t end = k + cnt[i];
-        const Vec3 xi = x[i];
+        // (as doubles: Vec3 copies go through the stack)
+        const double xi0 = xd[3*i], xi1 = xd[3*i + 1], xi2 = xd[3*i + 2];
         const double ri = r[i];
         for (; k < end; ++k)
         {
             Neighbour& e = nb[k];
             const std::int32_t j = e.j;
+            const std::size_t j3 = 3*static_cast<std::size_t>(j);
             const double rj = r[j], sumR = ri + rj;
-            const Vec3 d = xi - x[j];
-            const bool touching = d.squaredNorm() < sumR*sumR;
+            const double dx = xi0 - xd[j3], dy = xi1 - xd[j3 + 1], dz = xi2 - xd[j3 + 2];
+            const bool touching = dx*dx + dy*dy + dz*dz < sumR*sumR;
             // Not touching: the contact (if any) has ended, forget its history.
             if ((!touching) & ((e.xi[0] != 0.0f) | (e.xi[1] != 0.0f) | (e.xi[2] != 0.0f)))
                 e.xi[0] = e.xi[1] = e.xi[2] = 0.0f;
@@ -103,7 +105,8 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
             // touching pair moves on to the next one.
             block.i[nt] = static_cast<std::int32_t>(i);
             block.k[nt] = static_cast<std::int32_t>(k);
-            block.dx[nt] = d.x(); block.dy[nt] = d.y(); block.dz[nt] = d.z();
+            block.j[nt] = j;
+            block.dx[nt] = dx; block.dy[nt] = dy; block.dz[nt] = dz;
             block.ri[nt] = ri; block.rj[nt] = rj;
             nt += touching;
             if (nt == PairBlock::size)
@@ -208,49 +211,121 @@ void Engine::pairBlockForces
     }
 
     // The rest of each lane: velocities, spins, history and coefficients
+    const std::int32_t* __restrict bi = b.i;
+    const std::int32_t* __restrict bk = b.k;
+    const std::int32_t* __restrict bj = b.j;
+    // (read as doubles: Vec3 copies went through the stack, and the loads of
+    // their halves waited on the stores)
+    const double* __restrict vd = v->data();
+    const double* __restrict wd = w->data();
     for (std::size_t q = 0; q < nt; ++q)
     {
-        const std::int32_t i = b.i[q];
-        const Neighbour& e = nb[b.k[q]];
-        const std::int32_t j = e.j;
-        const Vec3 dv = v[i] - v[j];
+        const std::size_t i = static_cast<std::size_t>(bi[q]);
+        const Neighbour& e = nb[bk[q]];
+        const std::size_t j = static_cast<std::size_t>(bj[q]);
+        const std::size_t i3 = 3*i, j3 = 3*j;
         b.imSum[q] = im[i] + im[j];
-        b.vx[q] = dv.x(); b.vy[q] = dv.y(); b.vz[q] = dv.z();
-        b.wix[q] = w[i].x(); b.wiy[q] = w[i].y(); b.wiz[q] = w[i].z();
-        b.wjx[q] = w[j].x(); b.wjy[q] = w[j].y(); b.wjz[q] = w[j].z();
+        b.vx[q] = vd[i3] - vd[j3]; b.vy[q] = vd[i3 + 1] - vd[j3 + 1]; b.vz[q] = vd[i3 + 2] - vd[j3 + 2];
+        b.wix[q] = wd[i3]; b.wiy[q] = wd[i3 + 1]; b.wiz[q] = wd[i3 + 2];
+        b.wjx[q] = wd[j3]; b.wjy[q] = wd[j3 + 1]; b.wjz[q] = wd[j3 + 2];
         b.hx[q] = e.xi[0]; b.hy[q] = e.xi[1]; b.hz[q] = e.xi[2];
-        if (nm > 1)
+    }
+    bool anyScalar = false;
+    if (nm > 1)
+    {
+        for (std::size_t q = 0; q < nt; ++q)
         {
-            const contact::PairCoefficients& c = tab[static_cast<std::size_t>(mat[i])*nm + mat[j]];
+            const contact::PairCoefficients& c =
+                tab[static_cast<std::size_t>(mat[bi[q]])*nm + mat[nb[bk[q]].j]];
             b.twoEstar[q] = c.twoEstar; b.stOverSn[q] = c.stOverSn;
             b.dampN[q] = c.dampN; b.dampT[q] = c.dampT; b.mu[q] = c.mu;
             b.scalar[q] = c.normal != NormalLaw::HertzMindlin || c.rolling != RollingLaw::None;
+            anyScalar |= b.scalar[q] != 0;
         }
     }
     hertzMindlinBlock(b, nt, dtHistory);
+
+    // Overlaps beyond the limit (and coincident centres): one test over the
+    // block, the pairs looked at in order only when it fails
+    int trouble = 0;
     for (std::size_t q = 0; q < nt; ++q)
     {
-        if (b.scalar[q])
-        {
-            onePair(q);
-            continue;
-        }
-        const std::int32_t i = b.i[q];
-        Neighbour& e = nb[b.k[q]];
-        const std::int32_t j = e.j;
         const double dist2 = b.dx[q]*b.dx[q] + b.dy[q]*b.dy[q] + b.dz[q]*b.dz[q];
-        if (b.delta[q] > maxOvl*std::min(b.ri[q], b.rj[q]) || !(dist2 > 0))
-            overlapTrouble(i, j, b.delta[q], false);
+        trouble |= static_cast<int>(b.delta[q] > maxOvl*std::min(b.ri[q], b.rj[q]))
+                 | static_cast<int>(!(dist2 > 0));
+    }
+    if (trouble)
+    {
+        for (std::size_t q = 0; q < nt; ++q)
+        {
+            if (b.scalar[q]) continue;
+            const double dist2 = b.dx[q]*b.dx[q] + b.dy[q]*b.dy[q] + b.dz[q]*b.dz[q];
+            if (b.delta[q] > maxOvl*std::min(b.ri[q], b.rj[q]) || !(dist2 > 0))
+                overlapTrouble(bi[q], nb[bk[q]].j, b.delta[q], false);
+        }
+    }
+
+    if (anyScalar)
+    {
+        // Pairs of both kinds in the block: in list order, as they come
+        for (std::size_t q = 0; q < nt; ++q)
+        {
+            if (b.scalar[q])
+            {
+                onePair(q);
+                continue;
+            }
+            const std::int32_t i = bi[q];
+            Neighbour& e = nb[bk[q]];
+            const std::int32_t j = e.j;
+            e.xi[0] = static_cast<float>(b.hx[q]);
+            e.xi[1] = static_cast<float>(b.hy[q]);
+            e.xi[2] = static_cast<float>(b.hz[q]);
+            own(i);
+            const Vec3 F(b.fx[q], b.fy[q], b.fz[q]);
+            ownF += F;
+            f[j] -= F;
+            ownT += Vec3(b.tix[q], b.tiy[q], b.tiz[q]);
+            t[j] += Vec3(b.tjx[q], b.tjy[q], b.tjz[q]);
+        }
+        return;
+    }
+
+    // Every lane the kernel's: the running sum of the owner's share in
+    // registers, the same additions in the same order as above
+    std::int32_t owner = b.owner;
+    double ofx = b.ownF[0], ofy = b.ownF[1], ofz = b.ownF[2];
+    double otx = b.ownT[0], oty = b.ownT[1], otz = b.ownT[2];
+    double* __restrict fd = f->data();
+    double* __restrict td = t->data();
+    for (std::size_t q = 0; q < nt; ++q)
+    {
+        const std::int32_t i = bi[q];
+        Neighbour& e = nb[bk[q]];
+        const std::size_t j3 = 3*static_cast<std::size_t>(bj[q]);
         e.xi[0] = static_cast<float>(b.hx[q]);
         e.xi[1] = static_cast<float>(b.hy[q]);
         e.xi[2] = static_cast<float>(b.hz[q]);
-        own(i);
-        const Vec3 F(b.fx[q], b.fy[q], b.fz[q]);
-        ownF += F;
-        f[j] -= F;
-        ownT += Vec3(b.tix[q], b.tiy[q], b.tiz[q]);
-        t[j] += Vec3(b.tjx[q], b.tjy[q], b.tjz[q]);
+        if (i != owner)
+        {
+            if (owner >= 0)
+            {
+                const std::size_t o3 = 3*static_cast<std::size_t>(owner);
+                fd[o3] += ofx; fd[o3 + 1] += ofy; fd[o3 + 2] += ofz;
+                td[o3] += otx; td[o3 + 1] += oty; td[o3 + 2] += otz;
+            }
+            owner = i;
+            ofx = ofy = ofz = otx = oty = otz = 0;
+        }
+        const double Fx = b.fx[q], Fy = b.fy[q], Fz = b.fz[q];
+        ofx += Fx; ofy += Fy; ofz += Fz;
+        fd[j3] -= Fx; fd[j3 + 1] -= Fy; fd[j3 + 2] -= Fz;
+        otx += b.tix[q]; oty += b.tiy[q]; otz += b.tiz[q];
+        td[j3] += b.tjx[q]; td[j3 + 1] += b.tjy[q]; td[j3 + 2] += b.tjz[q];
     }
+    b.owner = owner;
+    b.ownF[0] = ofx; b.ownF[1] = ofy; b.ownF[2] = ofz;
+    b.ownT[0] = otx; b.ownT[1] = oty; b.ownT[2] = otz;
 }
 
 void Engine::selectWallContacts(std::int32_t p, std::vector<Candidate>& cands)
@@ -438,34 +513,59 @@ void Engine::wallForces(double dtHistory, bool commitWalls)
     }
 
     // Walk the wall list (sorted by particle) and the contacts of the previous
-    // step (sorted by particle) side by side.
+    // step (sorted by particle) side by side. Most particles of the wall list
+    // do not reach the plane of any of their triangles (the first test of
+    // touchingTriangles): a flat pass over a chunk of entries keeps those
+    // that do, without a branch on each, and only their particles are
+    // visited. The previous contacts of the others end as those of a particle
+    // that left the wall list (endWallContactsOf), which is what the visit
+    // would do: no candidates, every previous contact ended.
     std::vector<Candidate>& cands = candScratch_;
-    std::size_t k = 0;
     const std::size_t nw = wallList_.size();
-    while (k < nw)
+    const WallPair* __restrict wl = wallList_.data();
+    constexpr std::size_t chunk = 256;
+    std::int32_t nearAt[chunk];
+    std::int32_t lastP = -1;
+    for (std::size_t c0 = 0; c0 < nw; c0 += chunk)
     {
-        const std::int32_t p = wallList_[k].particle;
-        std::size_t kEnd = k;
-        while (kEnd < nw && wallList_[kEnd].particle == p) ++kEnd;
-        while (nextPrevParticle(ps) < p) endWallContactsOf(ps);
-        prevOfParticle_.clear();
-        while (nextPrevParticle(ps) == p) prevOfParticle_.push_back(popPrevContact(ps));
+        const std::size_t c1 = std::min(nw, c0 + chunk);
+        std::size_t m = 0;
+        for (std::size_t k = c0; k < c1; ++k)
+        {
+            const std::int32_t tri = wl[k].tri;
+            const std::int32_t p = wl[k].particle;
+            nearAt[m] = static_cast<std::int32_t>(k);
+            m += !(std::abs(walls_.normal[tri].dot(x_[p] - walls_.a[tri])) >= r_[p]);
+        }
+        for (std::size_t q = 0; q < m; ++q)
+        {
+            const std::size_t kn = static_cast<std::size_t>(nearAt[q]);
+            const std::int32_t p = wl[kn].particle;
+            if (p == lastP) continue;   // its entries are done
+            lastP = p;
+            std::size_t k = kn, kEnd = kn + 1;
+            while (k > 0 && wl[k - 1].particle == p) --k;
+            while (kEnd < nw && wl[kEnd].particle == p) ++kEnd;
 
-        touchingTriangles(p, k, kEnd, cands);
-        k = kEnd;
-        if (cands.size() > 1) selectWallContacts(p, cands);
-        matchedScratch_.assign(prevOfParticle_.size(), 0);
-        for (const Candidate& cd : cands)
-        {
-            addWallContact(p, cd, matchPreviousContact(cd, r_[p]), dtHistory, ps);
-        }
-        for (std::size_t q = 0; q < prevOfParticle_.size(); ++q)
-        {
-            if (!matchedScratch_[q]) ended_.push_back(prevOfParticle_[q].contactId);
-        }
-        if (settings_.zeroSpinAfterWallContact && commitWalls && cands.empty() && !prevOfParticle_.empty())
-        {
-            w_[p].setZero();
+            while (nextPrevParticle(ps) < p) endWallContactsOf(ps);
+            prevOfParticle_.clear();
+            while (nextPrevParticle(ps) == p) prevOfParticle_.push_back(popPrevContact(ps));
+
+            touchingTriangles(p, k, kEnd, cands);
+            if (cands.size() > 1) selectWallContacts(p, cands);
+            matchedScratch_.assign(prevOfParticle_.size(), 0);
+            for (const Candidate& cd : cands)
+            {
+                addWallContact(p, cd, matchPreviousContact(cd, r_[p]), dtHistory, ps);
+            }
+            for (std::size_t j = 0; j < prevOfParticle_.size(); ++j)
+            {
+                if (!matchedScratch_[j]) ended_.push_back(prevOfParticle_[j].contactId);
+            }
+            if (settings_.zeroSpinAfterWallContact && commitWalls && cands.empty() && !prevOfParticle_.empty())
+            {
+                w_[p].setZero();
+            }
         }
     }
     while (nextPrevParticle(ps) != std::numeric_limits<std::int32_t>::max()) endWallContactsOf(ps);

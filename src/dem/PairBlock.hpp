@@ -15,9 +15,9 @@ struct PairBlock
 {
     static constexpr std::size_t size = 64;
 
-    // the pair: particle i and its neighbour-list entry k (filled and read by
-    // the engine, not by the kernel)
-    std::int32_t i[size], k[size];
+    // the pair: particle i, its neighbour-list entry k and the neighbour j
+    // (filled and read by the engine, not by the kernel)
+    std::int32_t i[size], k[size], j[size];
     std::uint8_t scalar[size];   //!< the pair's law is not the kernel's: its lane is not used
     // the running sum of particle owner's own share of its pairs' force and
     // torque, added to it when its pairs are done (the engine's, across blocks)
@@ -39,6 +39,7 @@ struct PairBlock
     double tix[size], tiy[size], tiz[size];
     double tjx[size], tjy[size], tjz[size];
     double delta[size];
+    double again[size];   //!< 1: the lane is computed again in full (the kernel's own)
 };
 
 //- Fill the outputs of lanes [0, n) of b. The history advances by
