@@ -60,7 +60,7 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
     // pair; with several, pairBlockForces decides pair by pair.
     const bool blockLaw = nm > 1 || (nm == 1 && tab[0].normal == NormalLaw::HertzMindlin && tab[0].rolling == RollingLaw::None);
 
-    PairBlock block;   // on the stack for the call (about 20 KB)
+    PairBlock block;   // on the stack for the call (about 45 KB)
     if (nm == 1)
     {
         // One material: every lane has its coefficients (pairBlockForces

@@ -27,7 +27,7 @@ namespace {
 // One lane of the law. Full: every branch. Not full: the branches of a lasting
 // contact that does not slide only, without the square roots and divisions of
 // the damping weight of a contact's first and last step and of the Coulomb
-// limit (five of the lane's twelve); a lane in its first or last step or
+// limit (seven of the lane's sixteen); a lane in its first or last step or
 // sliding is flagged, keeps its history and is computed again in full. Where
 // neither is the case both give the same bits.
 template<bool Full>

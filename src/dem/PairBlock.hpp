@@ -13,7 +13,7 @@ namespace dem {
 
 struct PairBlock
 {
-    static constexpr std::size_t size = 64;
+    static constexpr std::size_t size = 128;
 
     // the pair: particle i, its neighbour-list entry k and the neighbour j
     // (filled and read by the engine, not by the kernel)
