@@ -247,14 +247,7 @@ void Engine::pairBlockForces
 
     // Overlaps beyond the limit (and coincident centres): one test over the
     // block, the pairs looked at in order only when it fails
-    int trouble = 0;
-    for (std::size_t q = 0; q < nt; ++q)
-    {
-        const double dist2 = b.dx[q]*b.dx[q] + b.dy[q]*b.dy[q] + b.dz[q]*b.dz[q];
-        trouble |= static_cast<int>(b.delta[q] > maxOvl*std::min(b.ri[q], b.rj[q]))
-                 | static_cast<int>(!(dist2 > 0));
-    }
-    if (trouble)
+    if (overlapBeyond(b, nt, maxOvl))
     {
         for (std::size_t q = 0; q < nt; ++q)
         {

@@ -196,6 +196,23 @@ void lanes(PairBlock& b, std::size_t n, double dtHistory)
 
 } // namespace
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+bool overlapBeyond(const PairBlock& b, std::size_t n, double maxOverlapRatio)
+{
+    // (a 64-bit flag, as wide as the doubles compared: an int one kept the
+    // loop from running several lanes at once)
+    std::int64_t bad = 0;
+    for (std::size_t q = 0; q < n; ++q)
+    {
+        const double dist2 = b.dx[q]*b.dx[q] + b.dy[q]*b.dy[q] + b.dz[q]*b.dz[q];
+        const double limit = maxOverlapRatio*(b.ri[q] < b.rj[q] ? b.ri[q] : b.rj[q]);
+        bad |= static_cast<std::int64_t>(b.delta[q] > limit) | static_cast<std::int64_t>(!(dist2 > 0));
+    }
+    return bad != 0;
+}
+
 void hertzMindlinBlock(PairBlock& b, std::size_t n, double dtHistory)
 {
 #if defined(__x86_64__) || defined(__SSE__)

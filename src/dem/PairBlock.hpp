@@ -42,6 +42,12 @@ struct PairBlock
     double again[size];   //!< 1: the lane is computed again in full (the kernel's own)
 };
 
+//- Whether a lane of [0, n) overlaps by more than maxOverlapRatio times the
+//  smaller radius, or has coincident centres (after hertzMindlinBlock). One
+//  test over the block; the engine looks at the lanes in order only when it
+//  fails.
+bool overlapBeyond(const PairBlock& b, std::size_t n, double maxOverlapRatio);
+
 //- Fill the outputs of lanes [0, n) of b. The history advances by
 //  dtHistory*v_t (0: forces of the step's own velocities, history kept).
 void hertzMindlinBlock(PairBlock& b, std::size_t n, double dtHistory);
