@@ -8,6 +8,7 @@ add_library(demEngine STATIC
   EngineParticles.cpp
   EngineNeighbours.cpp
   EngineForces.cpp
+  EngineWallForces.cpp
   PairBlock.cpp
   Integrate.cpp
   EngineMultirate.cpp

@@ -2,7 +2,9 @@
 // observers and diagnostics. The other parts of the class: EngineTimeStep.cpp
 // (the time step's stability limit), EngineParticles.cpp (insertion, removal,
 // ghosts, per-particle arrays), EngineNeighbours.cpp (neighbour and wall lists,
-// sorting), EngineForces.cpp (contact forces, wall-contact selection),
+// sorting), EngineForces.cpp (pair forces), EngineWallForces.cpp (wall contacts:
+// selection, forces, records), PairBlock.cpp and Integrate.cpp (the vectorised
+// kernels), EngineMultirate.cpp (multirate stepping),
 // Restart.cpp (save/load).
 #include "dem/EngineInternal.hpp"
 #include "dem/Integrate.hpp"
