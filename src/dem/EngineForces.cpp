@@ -229,7 +229,7 @@ void Engine::pairBlockForces
         for (std::size_t q = 0; q < nt; ++q)
         {
             const contact::PairCoefficients& c =
-                tab[static_cast<std::size_t>(mat[bi[q]])*nm + mat[nb[bk[q]].j]];
+                tab[static_cast<std::size_t>(mat[bi[q]])*nm + mat[bj[q]]];
             b.twoEstar[q] = c.twoEstar; b.stOverSn[q] = c.stOverSn;
             b.dampN[q] = c.dampN; b.dampT[q] = c.dampT; b.mu[q] = c.mu;
             b.scalar[q] = c.normal != NormalLaw::HertzMindlin || c.rolling != RollingLaw::None;
@@ -247,7 +247,7 @@ void Engine::pairBlockForces
             if (b.scalar[q]) continue;
             const double dist2 = b.dx[q]*b.dx[q] + b.dy[q]*b.dy[q] + b.dz[q]*b.dz[q];
             if (b.delta[q] > maxOvl*std::min(b.ri[q], b.rj[q]) || !(dist2 > 0))
-                overlapTrouble(bi[q], nb[bk[q]].j, b.delta[q], false);
+                overlapTrouble(bi[q], bj[q], b.delta[q], false);
         }
     }
 
@@ -263,7 +263,7 @@ void Engine::pairBlockForces
             }
             const std::int32_t i = bi[q];
             Neighbour& e = nb[bk[q]];
-            const std::int32_t j = e.j;
+            const std::int32_t j = bj[q];
             e.xi[0] = static_cast<float>(b.hx[q]);
             e.xi[1] = static_cast<float>(b.hy[q]);
             e.xi[2] = static_cast<float>(b.hz[q]);
