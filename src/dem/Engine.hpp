@@ -249,9 +249,9 @@ public:
     // beforeForces hook). Pairs of two ghosts are not computed. A caller that
     // keeps lists of owned indices (what it sends as ghosts) remaps them in a
     // reorder hook (setReorderHook) or runs the engine with
-    // EngineSettings::sortParticles = false. The engine does not sort while
-    // it holds ghosts (they keep their order: their owners send their motion
-    // in it).
+    // EngineSettings::sortParticles = false. The engine sorts the owned
+    // particles only: ghosts keep their order (their owners send their
+    // motion in it).
 
     std::size_t ownedCount() const { return nOwned_; }
     std::size_t ghostCount() const { return x_.size() - nOwned_; }
@@ -431,6 +431,8 @@ public:
     //  neighbour list with contact histories, wall lists, wall contacts (capacity).
     std::size_t memoryBytes() const;
     long neighbourListBuilds() const { return builds_; }
+    //- Wall-clock seconds of the neighbour-list builds (sorting included).
+    double neighbourListSeconds() const { return buildSeconds_; }
     double skin() const { return skin_; }
     //- Pairs of the current neighbour list (ids, each pair once).
     std::vector<std::pair<std::int64_t, std::int64_t>> neighbourPairs() const;
@@ -600,6 +602,7 @@ private:
     double maxDisp2_ = 0;                       //!< max |x - xBuild|^2 since build
     double buildTolerance_ = 0;                 //!< float rounding bound of xBuild
     long builds_ = 0;
+    double buildSeconds_ = 0;                   //!< diagnostic, not restarted
 
     // Wall contacts of the last step (sorted by particle), their histories.
     std::vector<WallContact> contacts_;

@@ -19,6 +19,7 @@
 #include "dem/EngineInternal.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -403,6 +404,7 @@ void Engine::multirateStep()
 
 void Engine::rebuildFine(const std::vector<std::int32_t>& fine)
 {
+    const auto t0 = std::chrono::steady_clock::now();
     Multirate& m = mr_;
     if (listValid_) extractHistories();
     const std::size_t np = x_.size();
@@ -466,6 +468,7 @@ void Engine::rebuildFine(const std::vector<std::int32_t>& fine)
     listValid_ = true;
     m.partial = true;
     ++builds_;
+    buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Engine::endMultirate()

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -15,6 +16,35 @@ namespace dem {
 namespace {
 
 using detail::fail;
+
+// The candidates k0 <= k < n (positions cx, cy, cz, radii cr, indices cj)
+// within the cut-off ri + cr[k] + sk of the particle at (xi, yi, zi), in
+// their order, to out; a candidate j >= ghostFrom is left out. Branch-free:
+// a cell holds one or two particles, the tests of a particle's 14 cells are
+// one loop.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+std::size_t closeCandidates
+(
+    const double* __restrict cx, const double* __restrict cy, const double* __restrict cz,
+    const double* __restrict cr, const std::int32_t* __restrict cj, std::size_t k0, std::size_t n,
+    double xi, double yi, double zi, double ri, double sk, std::int32_t ghostFrom,
+    std::uint8_t* __restrict hit, std::int32_t* __restrict out
+)
+{
+    for (std::size_t k = k0; k < n; ++k)
+    {
+        const double dx = cx[k] - xi, dy = cy[k] - yi, dz = cz[k] - zi;
+        const double cut = ri + cr[k] + sk;
+        hit[k] = static_cast<std::uint8_t>((dx*dx + dy*dy + dz*dz < cut*cut) & (cj[k] < ghostFrom));
+    }
+    std::size_t m = 0;
+    for (std::size_t k = k0; k < n; ++k)
+    {
+        out[m] = cj[k];
+        m += hit[k];
+    }
+    return m;
+}
 
 } // namespace
 
@@ -45,35 +75,58 @@ void Engine::extractHistories()
 
 void Engine::sortParticles(const CellGrid& grid)
 {
+    // The owned particles only: ghosts keep their places at the end (their
+    // owners send their motion in that order)
     const std::size_t np = x_.size();
-    std::vector<std::int32_t> cell(np);
+    const std::size_t no = nOwned_;
+    std::vector<std::int32_t> cell(no);
     const std::size_t nCells = grid.cellCount();
     std::vector<std::int32_t> start(nCells + 1, 0);
-    for (std::size_t i = 0; i < np; ++i)
+    for (std::size_t i = 0; i < no; ++i)
     {
         cell[i] = grid.indexOf(x_[i]);
         ++start[cell[i] + 1];
     }
     for (std::size_t c = 0; c < nCells; ++c) start[c + 1] += start[c];
     std::vector<std::int32_t> perm(np), inv(np);
-    for (std::size_t i = 0; i < np; ++i)
+    for (std::size_t i = 0; i < no; ++i)
     {
         const std::int32_t k = start[cell[i]]++;
         perm[k] = static_cast<std::int32_t>(i);
     }
+    for (std::size_t i = no; i < np; ++i) perm[i] = static_cast<std::int32_t>(i);
     if (sortKey_)
     {
         // The caller's key first (its cell, say), the grid order within one
         // key; unkeyed particles (key < 0) last
         const ParticleArray<std::int32_t>& key = *sortKey_;
-        auto rank = [&key](std::int32_t i)
+        std::int32_t maxKey = -1;
+        for (std::size_t i = 0; i < no; ++i) maxKey = std::max(maxKey, key[i]);
+        if (maxKey < 0 || static_cast<std::size_t>(maxKey) < 4*no + 4096)
         {
-            return key[i] < 0 ? std::numeric_limits<std::int32_t>::max() : key[i];
-        };
-        std::stable_sort(perm.begin(), perm.end(), [&](std::int32_t a, std::int32_t b)
+            // Counting sort (stable): the keys are cells, fewer than a few per particle
+            const std::size_t nk = static_cast<std::size_t>(maxKey) + 2;   // the last: unkeyed
+            std::vector<std::int32_t> kStart(nk + 1, 0), byKey(no);
+            const auto slot = [&](std::int32_t i)
+            {
+                return key[i] < 0 ? nk - 1 : static_cast<std::size_t>(key[i]);
+            };
+            for (std::size_t i = 0; i < no; ++i) ++kStart[slot(static_cast<std::int32_t>(i)) + 1];
+            for (std::size_t k = 0; k < nk; ++k) kStart[k + 1] += kStart[k];
+            for (std::size_t k = 0; k < no; ++k) byKey[kStart[slot(perm[k])]++] = perm[k];
+            std::copy(byKey.begin(), byKey.end(), perm.begin());
+        }
+        else
         {
-            return rank(a) < rank(b);
-        });
+            auto rank = [&key](std::int32_t i)
+            {
+                return key[i] < 0 ? std::numeric_limits<std::int32_t>::max() : key[i];
+            };
+            std::stable_sort(perm.begin(), perm.begin() + no, [&](std::int32_t a, std::int32_t b)
+            {
+                return rank(a) < rank(b);
+            });
+        }
     }
     for (std::size_t k = 0; k < np; ++k) inv[perm[k]] = static_cast<std::int32_t>(k);
     bool identity = true;
@@ -108,6 +161,7 @@ void Engine::sortParticles(const CellGrid& grid)
 
 void Engine::rebuild()
 {
+    const auto t0 = std::chrono::steady_clock::now();
     if (listValid_) extractHistories();
     const std::size_t np = x_.size();
     if (!walls_.finalized())
@@ -119,9 +173,10 @@ void Engine::rebuild()
 
     if (x_.capacity() > np + np/4 + 64)
         forEachParticleArray(*this, [](auto&& a) { a.shrinkToFit(); });
-    // (ghosts keep their order: their owners send their motion in it)
-    // (nor during a multirate block: its callers hold the indices of the step)
-    const bool sorted = settings_.sortParticles && np > 0 && nOwned_ == np && !mr_.active;
+    // (the owned particles: ghosts keep their order, their owners send their
+    // motion in it; not during a multirate block: its callers hold the
+    // indices of the step)
+    const bool sorted = settings_.sortParticles && nOwned_ > 0 && !mr_.active;
     if (sorted) sortParticles(grid);
 
     // Cell ranges of the (now sorted) particles; unsorted: a cell-ordered index.
@@ -140,8 +195,8 @@ void Engine::rebuild()
 
     buildPairList(grid, cellOf, cellStart, order);
     // The list was filled in cell order; store it in particle order (which
-    // is cell order only when sorted by the grid alone).
-    if (!sorted || sortKey_) storePairListByParticle(order);
+    // is cell order only when sorted by the grid alone, without ghosts).
+    if (!sorted || sortKey_ || nOwned_ < np) storePairListByParticle(order);
     if (nb_.capacity() > nb_.size() + nb_.size()/4 + 1024) nb_.shrink_to_fit();
     storeBuildPositions(grid.origin);
     restoreHistories();
@@ -150,6 +205,7 @@ void Engine::rebuild()
     for (std::size_t p = 0; p < walls_.nPatches(); ++p) wallDispAtBuild_[p] = walls_.patches[p].displacement;
     listValid_ = true;
     ++builds_;
+    buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 CellGrid Engine::buildGrid()
@@ -189,50 +245,87 @@ void Engine::buildPairList
     nb_.clear();
     nb_.reserve(std::max(expect, np));
     nbCount_.assign(np, 0);
+    // Without particle collisions the pair list stays empty
+    if (!settings_.particleCollisions) return;
     const double sk = skin_;
     const std::int32_t firstGhost = static_cast<std::int32_t>(nOwned_);
-    // Without particle collisions the pair list stays empty
-    for (std::size_t oi = 0; oi < np && settings_.particleCollisions; ++oi)
+
+    // Positions, radii and indices in cell order: a cell's particles are
+    // contiguous, and so are those of the cells next to each other in z
+    std::vector<double> sx(np), sy(np), sz(np), sr(np);
+    std::vector<std::int32_t> sj(order.begin(), order.end());
+    for (std::size_t oi = 0; oi < np; ++oi)
+    {
+        const std::int32_t i = order[oi];
+        sx[oi] = x_[i].x();
+        sy[oi] = x_[i].y();
+        sz[oi] = x_[i].z();
+        sr[oi] = r_[i];
+    }
+    // The candidates of a cell's particles, gathered once per cell: the
+    // cells at or after it in index order among its 27 (the index is linear
+    // in the coordinates, z fastest), in the order of the loops over dx, dy,
+    // dz: its own and the next in z, then three runs of three in z for
+    // (dx, dy) = (0, 1), (1, -1), (1, 0), (1, 1). A particle's pairs are
+    // those after it in its cell and all in the other 13.
+    std::vector<double> cx, cy, cz, cr;
+    std::vector<std::int32_t> cj, out;
+    std::vector<std::uint8_t> hit;
+    std::size_t nCand = 0;
+    const auto gather = [&](std::int32_t first, std::int32_t last)
+    {
+        const std::size_t m = nCand + static_cast<std::size_t>(last - first);
+        if (m > cx.size())
+        {
+            const std::size_t size = std::max(m, 2*cx.size() + 256);
+            for (auto* a : {&cx, &cy, &cz, &cr}) a->resize(size);
+            for (auto* a : {&cj, &out}) a->resize(size);
+            hit.resize(size);
+        }
+        std::copy(sx.begin() + first, sx.begin() + last, cx.begin() + nCand);
+        std::copy(sy.begin() + first, sy.begin() + last, cy.begin() + nCand);
+        std::copy(sz.begin() + first, sz.begin() + last, cz.begin() + nCand);
+        std::copy(sr.begin() + first, sr.begin() + last, cr.begin() + nCand);
+        std::copy(sj.begin() + first, sj.begin() + last, cj.begin() + nCand);
+        nCand = m;
+    };
+    gather(0, 0);
+    static constexpr int runs[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+    int cPrev = -1;
+    std::int32_t ownFirst = 0;
+    for (std::size_t oi = 0; oi < np; ++oi)
     {
         const std::int32_t i = order[oi];
         const int c = cellOf[i];
-        const std::array<int, 3> ci = grid.coordinates(c);
-        const int ix = ci[0], iy = ci[1], iz = ci[2];
-        const Vec3 xi = x_[i];
-        const double ri = r_[i];
-        std::size_t count = 0;
-        for (int dx = -1; dx <= 1; ++dx)
+        if (c != cPrev)
         {
-            const int jx = ix + dx;
-            if (jx < 0 || jx >= n[0]) continue;
-            for (int dy = -1; dy <= 1; ++dy)
+            cPrev = c;
+            nCand = 0;
+            ownFirst = cellStart[c];
+            const std::array<int, 3> ci = grid.coordinates(c);
+            const int z0 = std::max(ci[2] - 1, 0), z1 = std::min(ci[2] + 1, n[2] - 1);
+            gather(cellStart[c], cellStart[grid.index(ci[0], ci[1], z1) + 1]);
+            for (const auto& d : runs)
             {
-                const int jy = iy + dy;
-                if (jy < 0 || jy >= n[1]) continue;
-                for (int dz = -1; dz <= 1; ++dz)
-                {
-                    const int jz = iz + dz;
-                    if (jz < 0 || jz >= n[2]) continue;
-                    const int cj = grid.index(jx, jy, jz);
-                    if (cj < c) continue;
-                    const std::int32_t first = cj == c ? static_cast<std::int32_t>(oi) + 1 : cellStart[cj];
-                    for (std::int32_t oj = first; oj < cellStart[cj + 1]; ++oj)
-                    {
-                        const std::int32_t j = order[oj];
-                        if (i >= firstGhost && j >= firstGhost) continue;
-                        const double cut = ri + r_[j] + sk;
-                        if ((x_[j] - xi).squaredNorm() < cut*cut)
-                        {
-                            nb_.push_back({j, {0.0f, 0.0f, 0.0f}});
-                            ++count;
-                        }
-                    }
-                }
+                const int jx = ci[0] + d[0], jy = ci[1] + d[1];
+                if (jx >= n[0] || jy < 0 || jy >= n[1]) continue;
+                gather(cellStart[grid.index(jx, jy, z0)], cellStart[grid.index(jx, jy, z1) + 1]);
             }
         }
+        const std::size_t k0 = oi - static_cast<std::size_t>(ownFirst) + 1;
+        const std::size_t count = closeCandidates
+        (
+            cx.data(), cy.data(), cz.data(), cr.data(), cj.data(), k0, nCand,
+            sx[oi], sy[oi], sz[oi], sr[oi], sk,
+            i >= firstGhost ? firstGhost : std::numeric_limits<std::int32_t>::max(),
+            hit.data(), out.data()
+        );
         if (count > 65535)
             fail("particle id ", id_[i], " has ", count, " neighbours (at most 65535): the size ratio"
                 " of the particles is too large for the cell lists");
+        nb_.resize(nb_.size() + count);
+        Neighbour* e = nb_.data() + nb_.size() - count;
+        for (std::size_t m = 0; m < count; ++m) e[m] = {out[m], {0.0f, 0.0f, 0.0f}};
         nbCount_[i] = static_cast<std::uint16_t>(count);
     }
 }
@@ -280,15 +373,26 @@ void Engine::restoreHistories()
     // Histories kept by id (ghosts, moved particles) for the pairs present.
     if (!pendingById_.empty())
     {
+        // The index of each id the histories name (-1: not here), found in
+        // one pass over the particles
         std::unordered_map<std::int64_t, std::int32_t> index;
-        index.reserve(np);
-        for (std::size_t i = 0; i < np; ++i) index.emplace(id_[i], static_cast<std::int32_t>(i));
+        index.reserve(2*pendingById_.size());
         for (const PairHistory& ph : pendingById_)
         {
-            const auto a = index.find(ph.idA), b = index.find(ph.idB);
-            if (a == index.end() || b == index.end()) continue;
-            if (a->second >= firstGhost && b->second >= firstGhost) continue;
-            pending_.push_back({a->second, b->second, {static_cast<float>(ph.xi.x()),
+            index.emplace(ph.idA, -1);
+            index.emplace(ph.idB, -1);
+        }
+        for (std::size_t i = 0; i < np; ++i)
+        {
+            const auto k = index.find(id_[i]);
+            if (k != index.end() && k->second < 0) k->second = static_cast<std::int32_t>(i);
+        }
+        for (const PairHistory& ph : pendingById_)
+        {
+            const std::int32_t a = index[ph.idA], b = index[ph.idB];
+            if (a < 0 || b < 0) continue;
+            if (a >= firstGhost && b >= firstGhost) continue;
+            pending_.push_back({a, b, {static_cast<float>(ph.xi.x()),
                 static_cast<float>(ph.xi.y()), static_cast<float>(ph.xi.z())}});
         }
         pendingById_.clear();

@@ -1,10 +1,15 @@
-// An engine with EngineSettings::sortParticles on that holds ghosts does not
-// sort (the ghosts keep their order): its neighbour list must then be stored
-// in particle order exactly as with sorting off, so both give the same forces.
+// An engine with EngineSettings::sortParticles on that holds ghosts sorts its
+// owned particles only: the ghosts keep their order (their owners send their
+// motion in it), and its neighbour list, stored in particle order, must hold
+// the same pairs as with sorting off and give the same forces up to the
+// rounding of the sums in another order.
 #include "TestScenes.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cfloat>
+#include <map>
 #include <random>
 
 using namespace dem;
@@ -49,19 +54,58 @@ Engine packedWithGhosts(bool sortParticles)
 
 } // namespace
 
-TEST(SortedGhosts, NeighbourListInParticleOrder)
+TEST(SortedGhosts, OwnedSortedGhostsInPlace)
 {
     Engine sorted = packedWithGhosts(true);
     Engine unsorted = packedWithGhosts(false);
     sorted.run(3);
     unsorted.run(3);
     ASSERT_EQ(sorted.size(), unsorted.size());
-    for (const auto& p : sorted.neighbourPairs()) ASSERT_NE(p.first, p.second);
-    EXPECT_EQ(sorted.neighbourPairs(), unsorted.neighbourPairs());
-    for (std::size_t i = 0; i < sorted.ownedCount(); ++i)
+    ASSERT_EQ(sorted.ownedCount(), unsorted.ownedCount());
+    const std::size_t no = sorted.ownedCount();
+
+    // The owned particles were reordered; the ghosts are where setGhosts put them
+    bool moved = false;
+    for (std::size_t i = 0; i < no; ++i) moved = moved || sorted.ids()[i] != unsorted.ids()[i];
+    EXPECT_TRUE(moved) << "inserted out of cell order, the owned particles must be sorted";
+    for (std::size_t i = no; i < sorted.size(); ++i) ASSERT_EQ(sorted.ids()[i], unsorted.ids()[i]);
+
+    // The same pairs, each once and none with itself
+    auto pairs = [](const Engine& e)
     {
-        ASSERT_EQ(sorted.ids()[i], unsorted.ids()[i]);
-        EXPECT_EQ(sorted.contactForces()[i], unsorted.contactForces()[i]) << "particle " << i;
-        EXPECT_EQ(sorted.positions()[i], unsorted.positions()[i]) << "particle " << i;
+        std::vector<std::pair<std::int64_t, std::int64_t>> p = e.neighbourPairs();
+        for (auto& q : p)
+        {
+            EXPECT_NE(q.first, q.second);
+            if (q.first > q.second) std::swap(q.first, q.second);
+        }
+        std::sort(p.begin(), p.end());
+        return p;
+    };
+    const auto ps = pairs(sorted);
+    EXPECT_EQ(ps, pairs(unsorted));
+    EXPECT_EQ(std::adjacent_find(ps.begin(), ps.end()), ps.end());
+
+    // The same forces and positions, particle by particle (by id), to a few
+    // roundings of the largest contact force (the sums run in another order)
+    std::map<std::int64_t, std::size_t> at;
+    double fMax = 0, xMax = 0;
+    for (std::size_t i = 0; i < no; ++i)
+    {
+        at[unsorted.ids()[i]] = i;
+        fMax = std::max(fMax, unsorted.contactForces()[i].norm());
+        xMax = std::max(xMax, unsorted.positions()[i].cwiseAbs().maxCoeff());
+    }
+    ASSERT_GT(fMax, 0);
+    for (std::size_t i = 0; i < no; ++i)
+    {
+        const std::size_t k = at.at(sorted.ids()[i]);
+        for (int d = 0; d < 3; ++d)
+        {
+            EXPECT_NEAR(sorted.contactForces()[i][d], unsorted.contactForces()[k][d], 64*DBL_EPSILON*fMax)
+                << "particle id " << sorted.ids()[i];
+            EXPECT_NEAR(sorted.positions()[i][d], unsorted.positions()[k][d], 64*DBL_EPSILON*xMax)
+                << "particle id " << sorted.ids()[i];
+        }
     }
 }
