@@ -294,7 +294,12 @@ void cloudReport::summaryMigration(const particleMigration& migration) const
         << returnReduce(migration.nMigrated(), sumOp<label>())
         << ", of them "
         << returnReduce(migration.nWallMoves(), sumOp<label>())
-        << " during a wall contact (which ends there and starts anew)";
+        << " during a wall contact (which goes on there)";
+    Info<< nl << "    strays in the void fraction of a neighbour's cell "
+        << returnReduce(migration.nStraysAway(), sumOp<label>())
+        << " (at the ends of CFD steps, in up to "
+        << returnReduce(migration.nStepsStraysAway(), sumOp<label>())
+        << " steps)";
     Info<< nl << "    refreshes " << slowest(migration.timeRefresh())
         << " s, the all-reduce of the refresh decision (with the"
         << " waiting for the slowest processor) "

@@ -340,7 +340,7 @@ void demCloud::evolveSteps()
         const auto c3 = steadyClock::now();
         if (m)
         {
-            m->afterSubStep(cells_, leave, s + 1 == nSub);
+            m->afterSubStep(cells_, leave);
         }
         const auto c4 = steadyClock::now();
         report_.time(cloudReport::part::forces, seconds(c0, c1));
@@ -348,7 +348,15 @@ void demCloud::evolveSteps()
         report_.time(cloudReport::part::locate, seconds(c2, c3));
         report_.time(cloudReport::part::halo, seconds(c3, c4));
     }
-    fluid_.endStep(engine_, cells_);
+    fluidCoupling::strayCount strays;
+    if (m && settings_.couplingSettings().coupled())
+    {
+        // A stray counts in the void fraction of the cell that holds it
+        particleMigration::deposits d = m->strayDeposits();
+        strays.held = std::move(d.held);
+        strays.away = std::move(d.away);
+    }
+    fluid_.endStep(engine_, cells_, strays);
     checkCourant(dtCfd);
     const processorHalo* halo = m ? &m->halo() : nullptr;
     erosion_->startRateWindowIfDue(runTime.value(), halo);
@@ -502,7 +510,7 @@ void demCloud::evolveMultirate(const scalar t0, const scalar h, const label nSub
         if (m)
         {
             const auto c3 = steadyClock::now();
-            m->afterSubStep(cells_, leave, s + 1 == nSub);
+            m->afterSubStep(cells_, leave);
             report_.time(cloudReport::part::halo, seconds(c3, steadyClock::now()));
         }
     }
@@ -632,6 +640,15 @@ void demCloud::evolve()
 
 void demCloud::write()
 {
+    if (migration_)
+    {
+        // Each particle written by the processor whose cell holds it
+        migration_->settleStrays
+        (
+            cells_,
+            [this](std::size_t i, const point& x) { leaveDomain(i, x); }
+        );
+    }
     // the erosion fields were filled at the end of the step (evolve)
     erosion_->reportStatistics();
     erosion_->writeSurfaces(mesh_.time().value(), engine_);

@@ -521,7 +521,8 @@ bool fluidCoupling::cellMean() const
 void fluidCoupling::endStep
 (
     const dem::Engine& engine,
-    const particleCells& cells
+    const particleCells& cells,
+    const strayCount& strays
 )
 {
     const label nSub = max(nSubSteps_, label(1));
@@ -533,8 +534,8 @@ void fluidCoupling::endStep
         KU_.primitiveFieldRef() = KUStep_*w/V;
         Ksum_.correctBoundaryConditions();
         KU_.correctBoundaryConditions();
-        updateVoidFraction(engine, cells);
-        updateMeanDiameter(engine, cells);
+        updateVoidFraction(engine, cells, strays);
+        updateMeanDiameter(engine, cells, strays);
 
         // Check of the exchange: the gas source at the frozen U of the step,
         // integrated over the mesh, is minus the drag on the particles
@@ -556,15 +557,26 @@ void fluidCoupling::endStep
 void fluidCoupling::updateVoidFraction
 (
     const dem::Engine& engine,
-    const particleCells& cells
+    const particleCells& cells,
+    const strayCount& strays
 )
 {
     scalarField solid(mesh_.nCells(), Zero);
     const auto& r = engine.radii();
     const std::size_t n = engine.ownedCount();
+    auto away = strays.away.begin();
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (away != strays.away.end() && std::size_t(*away) == i)
+        {
+            ++away;   // in a neighbour's cell
+            continue;
+        }
         solid[cells.cell(i)] += dem::Sphere::volume(r[i]);
+    }
+    for (const auto& h : strays.held)
+    {
+        solid[h.first] += dem::Sphere::volume(0.5*h.second);
     }
     solid /= mesh_.V().field();
     if (settings_.smoothingLength > 0)
@@ -601,7 +613,8 @@ void fluidCoupling::updateVoidFraction
 void fluidCoupling::updateMeanDiameter
 (
     const dem::Engine& engine,
-    const particleCells& cells
+    const particleCells& cells,
+    const strayCount& strays
 )
 {
     // Like the void fraction, the mean is that of the particles present at
@@ -613,9 +626,19 @@ void fluidCoupling::updateMeanDiameter
     std::vector<fluid::SauterMean> mean(mesh_.nCells());
     const auto& r = engine.radii();
     const std::size_t n = engine.ownedCount();
+    auto away = strays.away.begin();
     for (std::size_t i = 0; i < n; ++i)
     {
+        if (away != strays.away.end() && std::size_t(*away) == i)
+        {
+            ++away;   // in a neighbour's cell
+            continue;
+        }
         mean[cells.cell(i)].add(2*r[i]);
+    }
+    for (const auto& h : strays.held)
+    {
+        mean[h.first].add(h.second);
     }
     dSauter_.setSize(mesh_.nCells());
     forAll(dSauter_, c)

@@ -197,15 +197,40 @@ public:
         const std::vector<std::int32_t>& moved
     );
 
+    //- Particles that count in the cells of another processor than their
+    //  own (a decomposed run's strays): the diameters of the neighbours'
+    //  ones that count in cells here, the owned ones that count elsewhere
+    //  (ascending indices)
+    struct strayCount
+    {
+        std::vector<std::pair<label, scalar>> held;
+        std::vector<std::int32_t> away;
+    };
+
     //- End a CFD step: the averaged source, the void fraction and the mean
     //  diameters of the particles now present
-    void endStep(const dem::Engine& engine, const particleCells& cells);
+    void endStep
+    (
+        const dem::Engine& engine,
+        const particleCells& cells,
+        const strayCount& strays = strayCount()
+    );
 
     //- Void fraction from the particle volumes in each cell
-    void updateVoidFraction(const dem::Engine& engine, const particleCells& cells);
+    void updateVoidFraction
+    (
+        const dem::Engine& engine,
+        const particleCells& cells,
+        const strayCount& strays = strayCount()
+    );
 
     //- Sauter mean diameter of each cell's particles (when the drag law needs it)
-    void updateMeanDiameter(const dem::Engine& engine, const particleCells& cells);
+    void updateMeanDiameter
+    (
+        const dem::Engine& engine,
+        const particleCells& cells,
+        const strayCount& strays = strayCount()
+    );
 
     //- The momentum source of the gas, semi-implicit in U (kinematic)
     tmp<fvVectorMatrix> SU(volVectorField& U) const;

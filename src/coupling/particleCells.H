@@ -146,16 +146,21 @@ public:
     //  afresh)
     void setGasVelocity(const volVectorField& U);
 
-    //- The gas velocity at particle i at x; frozen: as last interpolated
+    //- The gas velocity at particle i at x; frozen (a particle outside
+    //  its cell, a decomposed run's stray): as last interpolated in this
+    //  gas field, else at the point it was last located at in its cell
     //  (inline: called for every particle at every sub-step)
     const vector& gasVelocity(std::size_t i, const point& x, bool frozen)
     {
         const label c = cell_[i];
-        if
-        (
-            !frozen
-         && magSqr(x - xInterp_[i]) > sqr(interpolationUpdate_*cellSize_[c])
-        )
+        if (frozen)
+        {
+            if (xInterp_[i] == nowhere && xLocated_[i] != nowhere)
+            {
+                interpolate(i, xLocated_[i], c);
+            }
+        }
+        else if (magSqr(x - xInterp_[i]) > sqr(interpolationUpdate_*cellSize_[c]))
         {
             interpolate(i, x, c);
         }

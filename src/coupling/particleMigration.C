@@ -77,6 +77,28 @@ scalar seconds(steadyClock::time_point a, steadyClock::time_point b)
     return std::chrono::duration<double>(b - a).count();
 }
 
+// The particles (positions x, x0 as packed triples) that moved more than
+// sqrt(lim): a vectorised count, every particle at every sub-step
+__attribute__((target_clones("avx512f", "avx2", "default")))
+long countBeyond
+(
+    const double* __restrict x,
+    const double* __restrict x0,
+    std::size_t n,
+    double lim
+)
+{
+    long beyond = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double dx = x[3*i] - x0[3*i];
+        const double dy = x[3*i + 1] - x0[3*i + 1];
+        const double dz = x[3*i + 2] - x0[3*i + 2];
+        beyond += dx*dx + dy*dy + dz*dz > lim;
+    }
+    return beyond;
+}
+
 } // End anonymous namespace
 
 
@@ -105,6 +127,8 @@ particleMigration::particleMigration
     nMigrated_(0),
     nRefreshes_(0),
     nWallMoves_(0),
+    nStraysAway_(0),
+    nStepsStraysAway_(0),
     timeRefresh_(0),
     timeWait_(0),
     timeGhostMotion_(0)
@@ -177,12 +201,14 @@ particleMigration::outgoing particleMigration::collectStrays
     out.cells.resize(nNbr);
     out.carried.resize(nNbr);
     out.histories.resize(nNbr);
+    out.walls.resize(nNbr);
     std::vector<std::int32_t> gone, left;
     std::unordered_map<std::int64_t, label> dest;
     std::vector<std::int64_t> ids;
     const auto& xp = engine_.positions();
     const auto& wcs = engine_.wallContacts();
     const std::size_t n = engine_.ownedCount();
+    const label nWallMovesBefore = nWallMoves_;
     for (std::size_t i = 0; i < n && nStrays_ > 0; ++i)
     {
         if (!stray_[i]) continue;
@@ -208,7 +234,7 @@ particleMigration::outgoing particleMigration::collectStrays
             out.carried[r.first].push_back((*carried_)[i]);
         }
         // Touching a wall? (the contacts are sorted by particle) Its wall
-        // contact ends here and starts anew there
+        // contact goes on there
         const auto wc = std::lower_bound
         (
             wcs.begin(), wcs.end(), i,
@@ -226,6 +252,16 @@ particleMigration::outgoing particleMigration::collectStrays
         ids.push_back(engine_.ids()[i]);
     }
     nStrays_ = 0;
+    if (nWallMoves_ > nWallMovesBefore)
+    {
+        // By place: the next step there continues each in the contact it
+        // finds at the same point, as from one step to the next
+        for (const dem::WallHistory& h : engine_.wallHistories())
+        {
+            const auto a = dest.find(h.id);
+            if (a != dest.end()) out.walls[a->second].push_back(h);
+        }
+    }
     if (collisions_ && !ids.empty())
     {
         for (const dem::PairHistory& h : engine_.pairHistoriesOf(ids))
@@ -258,7 +294,8 @@ void particleMigration::moveStrays
     const outgoing out = collectStrays(cells, leave);
 
     // Wire format of a move: the state, the cell on the receiver, the
-    // carried entry; then the contact histories
+    // carried entry; then the particle contacts' histories, then the wall
+    // contacts' (by place)
     const label nNbr = halo_->procs().size();
     std::vector<buffer> send(nNbr), recv;
     for (label k = 0; k < nNbr; ++k)
@@ -279,8 +316,14 @@ void particleMigration::moveStrays
         {
             processorHalo::put(b, h);
         }
+        processorHalo::put(b, label(out.walls[k].size()));
+        for (const dem::WallHistory& h : out.walls[k])
+        {
+            processorHalo::put(b, h);
+        }
     }
     halo_->exchange(send, recv, processorHalo::migration);
+    std::vector<dem::WallHistory> walls;
     for (label k = 0; k < nNbr; ++k)
     {
         const buffer& b = recv[k];
@@ -305,7 +348,13 @@ void particleMigration::moveStrays
             h[m] = processorHalo::get<dem::PairHistory>(b, pos);
         }
         if (nh) engine_.addPairHistories(h);
+        const label nw = processorHalo::get<label>(b, pos);
+        for (label m = 0; m < nw; ++m)
+        {
+            walls.push_back(processorHalo::get<dem::WallHistory>(b, pos));
+        }
     }
+    if (!walls.empty()) engine_.addWallHistories(walls);
 }
 
 
@@ -386,11 +435,11 @@ void particleMigration::exchangeGhostMotion()
 }
 
 
-bool particleMigration::wantRefresh(bool lastSubStep) const
+bool particleMigration::wantRefresh() const
 {
     // Strays move at once without collisions (no neighbour lists to renew),
-    // else with the next refresh, at the latest at the end of the CFD step
-    if (refreshWanted_ || (nStrays_ > 0 && (!collisions_ || lastSubStep)))
+    // else with the next refresh the lists need (or the next write)
+    if (refreshWanted_ || (nStrays_ > 0 && !collisions_))
     {
         return true;
     }
@@ -401,11 +450,24 @@ bool particleMigration::wantRefresh(bool lastSubStep) const
         const std::size_t n = engine_.ownedCount();
         // A particle coasting through a multirate step can touch nothing (it
         // keeps clear of the processor boundaries): only the others count
-        const bool mr = engine_.multirateActive();
-        for (std::size_t i = 0; i < n; ++i)
+        if (engine_.multirateActive())
         {
-            if (mr && !engine_.multirateFine(i)) continue;
-            if (magSqr(toFoam(xp[i]) - xRefresh_[i]) > lim) return true;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (!engine_.multirateFine(i)) continue;
+                if (magSqr(toFoam(xp[i]) - xRefresh_[i]) > lim) return true;
+            }
+            return false;
+        }
+        static_assert
+        (
+            sizeof(dem::Vec3) == 3*sizeof(double)
+         && sizeof(point) == 3*sizeof(double),
+            "positions are packed triples"
+        );
+        if (countBeyond(xp.data()->data(), xRefresh_.data()->cdata(), n, lim))
+        {
+            return true;
         }
     }
     return false;
@@ -483,11 +545,10 @@ void particleMigration::beginStep
 void particleMigration::afterSubStep
 (
     particleCells& cells,
-    const leaveFunction& leave,
-    bool lastSubStep
+    const leaveFunction& leave
 )
 {
-    const bool want = wantRefresh(lastSubStep);
+    const bool want = wantRefresh();
     const auto r0 = steadyClock::now();
     const bool any = returnReduce(want, orOp<bool>());
     const auto r1 = steadyClock::now();
@@ -496,6 +557,58 @@ void particleMigration::afterSubStep
     {
         refresh(cells, leave);
         timeRefresh_ += seconds(r1, steadyClock::now());
+    }
+}
+
+
+particleMigration::deposits particleMigration::strayDeposits() const
+{
+    const label nNbr = halo_->procs().size();
+    std::vector<buffer> send(nNbr), recv;
+    deposits d;
+    if (nStrays_ > 0)
+    {
+        const auto& x = engine_.positions();
+        const auto& r = engine_.radii();
+        const std::size_t n = engine_.ownedCount();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!stray_[i]) continue;
+            // Back in a cell here, it counts in its last one (the caller's)
+            const auto held = halo_->findRemote(toFoam(x[i]));
+            if (held.first < 0) continue;
+            d.away.push_back(std::int32_t(i));
+            processorHalo::put(send[held.first], held.second);
+            processorHalo::put(send[held.first], scalar(2*r[i]));
+        }
+    }
+    halo_->exchange(send, recv, processorHalo::strayCells);
+    nStraysAway_ += label(d.away.size());
+    nStepsStraysAway_ += d.away.empty() ? 0 : 1;
+    for (const buffer& b : recv)
+    {
+        std::size_t pos = 0;
+        while (pos < b.size())
+        {
+            const label c = processorHalo::get<label>(b, pos);
+            d.held.emplace_back(c, processorHalo::get<scalar>(b, pos));
+        }
+    }
+    return d;
+}
+
+
+void particleMigration::settleStrays
+(
+    particleCells& cells,
+    const leaveFunction& leave
+)
+{
+    if (returnReduce(nStrays_ > 0, orOp<bool>()))
+    {
+        const auto r0 = steadyClock::now();
+        refresh(cells, leave);
+        timeRefresh_ += seconds(r0, steadyClock::now());
     }
 }
 

@@ -10,8 +10,9 @@ Description
     the particles in its cells. One that leaves them for a neighbour's cell
     (a stray) moves there, with its state and contact histories; with
     particle collisions it waits for the next refresh that the neighbour
-    lists need anyway, or the end of the CFD step, keeping the gas velocity
-    of its last cell here. The particles within the halo width of a
+    lists need anyway, or the next write, in its last cell here: its volume
+    counts in the void fraction of the neighbour's cell that holds it
+    (strayDeposits), its drag feeds the source of its last cell. The particles within the halo width of a
     neighbour are copies (ghosts) there, moved at every sub-step by their
     owner, so that contacts across a processor boundary are computed as in a
     serial run.
@@ -23,7 +24,9 @@ Description
 
     Wire formats, each in one place: a moving particle is its
     dem::ParticleState, its cell on the receiver and the entry of the
-    carried array (turbulent dispersion: its eddy); a ghost is its id,
+    carried array (turbulent dispersion: its eddy), with the tangential
+    histories of its particle contacts (by ids) and of its wall contacts (by
+    place: the receiver continues them where it finds them); a ghost is its id,
     position, velocity, angular velocity, radius and material; a ghost's
     motion of a sub-step is its position, velocity and angular velocity.
 
@@ -88,6 +91,10 @@ private:
         label nMigrated_;
         label nRefreshes_;
         label nWallMoves_;
+        //- Strays counted in a neighbour's cell (strayDeposits), and in
+        //  how many CFD steps
+        mutable label nStraysAway_;
+        mutable label nStepsStraysAway_;
         scalar timeRefresh_;
         scalar timeWait_;
         //- The ghosts' motion exchange of every sub-step, with the waiting
@@ -108,6 +115,7 @@ private:
             std::vector<std::vector<label>> cells;
             std::vector<std::vector<std::array<double, 4>>> carried;
             std::vector<std::vector<dem::PairHistory>> histories;
+            std::vector<std::vector<dem::WallHistory>> walls;
         };
 
         //- The strays that go to a neighbour, removed here (the others are
@@ -124,7 +132,7 @@ private:
         void exchangeGhostMotion();
 
         //- Whether this processor needs a refresh after a sub-step
-        bool wantRefresh(bool lastSubStep) const;
+        bool wantRefresh() const;
 
 public:
 
@@ -149,8 +157,24 @@ public:
     //- Particle i is a stray that waits for the next refresh
     bool isStray(std::size_t i) const { return stray_[i] != 0; }
 
-    //- Per owned particle: a stray (the gas velocity of its last cell here)
+    //- Per owned particle: a stray (the gas of its last cell here)
     const char* strays() const { return stray_.data(); }
+
+    //- Where the strays count in the void fraction: in the neighbour's cell
+    //  that holds them (collective)
+    struct deposits
+    {
+        //- The cells here that hold a neighbour's stray, with its diameter
+        std::vector<std::pair<label, scalar>> held;
+        //- The strays here that count there (ascending; a stray back in a
+        //  cell here counts in its last cell)
+        std::vector<std::int32_t> away;
+    };
+    deposits strayDeposits() const;
+
+    //- Strays to the neighbours whose cells hold them now, where any
+    //  processor has one (before the particles are written); collective
+    void settleStrays(particleCells& cells, const leaveFunction& leave);
 
     //- Particle i at x outside this processor's cells: a stray when a
     //  neighbour's cell holds x
@@ -166,12 +190,7 @@ public:
     void beginStep(particleCells& cells, const leaveFunction& leave);
 
     //- After a sub-step: refresh when any processor needs it (collective)
-    void afterSubStep
-    (
-        particleCells& cells,
-        const leaveFunction& leave,
-        bool lastSubStep
-    );
+    void afterSubStep(particleCells& cells, const leaveFunction& leave);
 
     //- Ghosts belong to the neighbours: drop them before the state is
     //  written (the next step renews them)
@@ -182,6 +201,8 @@ public:
         label nMigrated() const { return nMigrated_; }
         label nRefreshes() const { return nRefreshes_; }
         label nWallMoves() const { return nWallMoves_; }
+        label nStraysAway() const { return nStraysAway_; }
+        label nStepsStraysAway() const { return nStepsStraysAway_; }
         label nSent() const;
         scalar timeRefresh() const { return timeRefresh_; }
         scalar timeWait() const { return timeWait_; }

@@ -51,7 +51,8 @@ public:
         migration = 7201,       //!< particles that change processor
         ghostLists = 7301,      //!< the ghosts of a refresh
         ghostMotion = 7401,     //!< the ghosts' motion of a sub-step
-        remoteErosion = 7501    //!< erosion of the neighbours' faces held here
+        remoteErosion = 7501,   //!< erosion of the neighbours' faces held here
+        strayCells = 7601       //!< the strays' cells and diameters there
     };
 
     //- A wall face of a neighbour, within the halo width of this subdomain
