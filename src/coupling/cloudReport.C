@@ -379,16 +379,16 @@ void cloudReport::summary
             << " s, fluid forces and injection "
             << slowest(seconds_[int(part::forces)])
             << " s, cell search " << slowest(seconds_[int(part::locate)]) << " s";
-        Info<< nl << "    neighbour lists          "
-            << returnReduce(label(engine.neighbourListBuilds()), maxOp<label>())
-            << " builds in " << slowest(engine.neighbourListSeconds())
-            << " s (in the DEM engine's time)";
         if (erosion.active())
         {
             // outside the particle-steps' time: filled and written every step
             Info<< ", erosion fields and files "
                 << slowest(erosionSeconds_) << " s";
         }
+        Info<< nl << "    neighbour lists          "
+            << returnReduce(label(engine.neighbourListBuilds()), maxOp<label>())
+            << " builds in " << slowest(engine.neighbourListSeconds())
+            << " s (in the DEM engine's time)";
         if (migration)
         {
             summaryMigration(*migration);
