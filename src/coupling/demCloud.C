@@ -352,9 +352,7 @@ void demCloud::evolveSteps()
     if (m && settings_.couplingSettings().coupled())
     {
         // A stray counts in the void fraction of the cell that holds it
-        particleMigration::deposits d = m->strayDeposits();
-        strays.held = std::move(d.held);
-        strays.away = std::move(d.away);
+        m->strayDeposits(strays.held, strays.away);
     }
     fluid_.endStep(engine_, cells_, strays);
     checkCourant(dtCfd);

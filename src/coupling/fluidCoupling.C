@@ -10,6 +10,41 @@
 
 using namespace Foam;
 
+namespace
+{
+
+// f(cell, diameter) for each particle counted in a cell here: the owned ones
+// but the strays that count in a neighbour's cell, and the neighbours'
+// strays that count here
+template<class F>
+void forEachCounted
+(
+    const dem::Engine& engine,
+    const particleCells& cells,
+    const fluidCoupling::strayCount& strays,
+    const F& f
+)
+{
+    const auto& r = engine.radii();
+    const std::size_t n = engine.ownedCount();
+    auto away = strays.away.begin();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (away != strays.away.end() && std::size_t(*away) == i)
+        {
+            ++away;   // in a neighbour's cell
+            continue;
+        }
+        f(cells.cell(i), 2*r[i]);
+    }
+    for (const auto& h : strays.held)
+    {
+        f(h.first, h.second);
+    }
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
 
@@ -562,22 +597,11 @@ void fluidCoupling::updateVoidFraction
 )
 {
     scalarField solid(mesh_.nCells(), Zero);
-    const auto& r = engine.radii();
-    const std::size_t n = engine.ownedCount();
-    auto away = strays.away.begin();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (away != strays.away.end() && std::size_t(*away) == i)
-        {
-            ++away;   // in a neighbour's cell
-            continue;
-        }
-        solid[cells.cell(i)] += dem::Sphere::volume(r[i]);
-    }
-    for (const auto& h : strays.held)
-    {
-        solid[h.first] += dem::Sphere::volume(0.5*h.second);
-    }
+    forEachCounted
+    (
+        engine, cells, strays,
+        [&solid](label c, scalar d) { solid[c] += dem::Sphere::volume(0.5*d); }
+    );
     solid /= mesh_.V().field();
     if (settings_.smoothingLength > 0)
     {
@@ -624,22 +648,11 @@ void fluidCoupling::updateMeanDiameter
         return;
     }
     std::vector<fluid::SauterMean> mean(mesh_.nCells());
-    const auto& r = engine.radii();
-    const std::size_t n = engine.ownedCount();
-    auto away = strays.away.begin();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (away != strays.away.end() && std::size_t(*away) == i)
-        {
-            ++away;   // in a neighbour's cell
-            continue;
-        }
-        mean[cells.cell(i)].add(2*r[i]);
-    }
-    for (const auto& h : strays.held)
-    {
-        mean[h.first].add(h.second);
-    }
+    forEachCounted
+    (
+        engine, cells, strays,
+        [&mean](label c, scalar d) { mean[c].add(d); }
+    );
     dSauter_.setSize(mesh_.nCells());
     forAll(dSauter_, c)
     {

@@ -561,11 +561,16 @@ void particleMigration::afterSubStep
 }
 
 
-particleMigration::deposits particleMigration::strayDeposits() const
+void particleMigration::strayDeposits
+(
+    std::vector<std::pair<label, scalar>>& held,
+    std::vector<std::int32_t>& away
+) const
 {
     const label nNbr = halo_->procs().size();
     std::vector<buffer> send(nNbr), recv;
-    deposits d;
+    held.clear();
+    away.clear();
     if (nStrays_ > 0)
     {
         const auto& x = engine_.positions();
@@ -575,26 +580,25 @@ particleMigration::deposits particleMigration::strayDeposits() const
         {
             if (!stray_[i]) continue;
             // Back in a cell here, it counts in its last one (the caller's)
-            const auto held = halo_->findRemote(toFoam(x[i]));
-            if (held.first < 0) continue;
-            d.away.push_back(std::int32_t(i));
-            processorHalo::put(send[held.first], held.second);
-            processorHalo::put(send[held.first], scalar(2*r[i]));
+            const auto there = halo_->findRemote(toFoam(x[i]));
+            if (there.first < 0) continue;
+            away.push_back(std::int32_t(i));
+            processorHalo::put(send[there.first], there.second);
+            processorHalo::put(send[there.first], scalar(2*r[i]));
         }
     }
     halo_->exchange(send, recv, processorHalo::strayCells);
-    nStraysAway_ += label(d.away.size());
-    nStepsStraysAway_ += d.away.empty() ? 0 : 1;
+    nStraysAway_ += label(away.size());
+    nStepsStraysAway_ += away.empty() ? 0 : 1;
     for (const buffer& b : recv)
     {
         std::size_t pos = 0;
         while (pos < b.size())
         {
             const label c = processorHalo::get<label>(b, pos);
-            d.held.emplace_back(c, processorHalo::get<scalar>(b, pos));
+            held.emplace_back(c, processorHalo::get<scalar>(b, pos));
         }
     }
-    return d;
 }
 
 

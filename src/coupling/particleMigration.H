@@ -12,8 +12,9 @@ Description
     particle collisions it waits for the next refresh that the neighbour
     lists need anyway, or the next write, in its last cell here: its volume
     counts in the void fraction of the neighbour's cell that holds it
-    (strayDeposits), its drag feeds the source of its last cell. The particles within the halo width of a
-    neighbour are copies (ghosts) there, moved at every sub-step by their
+    (strayDeposits), its drag feeds the source of its last cell. The
+    particles within the halo width of a neighbour are copies (ghosts)
+    there, moved at every sub-step by their
     owner, so that contacts across a processor boundary are computed as in a
     serial run.
 
@@ -161,16 +162,15 @@ public:
     const char* strays() const { return stray_.data(); }
 
     //- Where the strays count in the void fraction: in the neighbour's cell
-    //  that holds them (collective)
-    struct deposits
-    {
-        //- The cells here that hold a neighbour's stray, with its diameter
-        std::vector<std::pair<label, scalar>> held;
-        //- The strays here that count there (ascending; a stray back in a
-        //  cell here counts in its last cell)
-        std::vector<std::int32_t> away;
-    };
-    deposits strayDeposits() const;
+    //  that holds them (collective). held: the cells here that hold a
+    //  neighbour's stray, with its diameter; away: the strays here that
+    //  count there (ascending; a stray back in a cell here counts in its
+    //  last cell)
+    void strayDeposits
+    (
+        std::vector<std::pair<label, scalar>>& held,
+        std::vector<std::int32_t>& away
+    ) const;
 
     //- Strays to the neighbours whose cells hold them now, where any
     //  processor has one (before the particles are written); collective

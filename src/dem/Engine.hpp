@@ -558,7 +558,8 @@ private:
     void restoreHistories();
     void extractHistories();
     void sortParticles(const CellGrid& grid);
-    void buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart);
+    void buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart,
+        const std::vector<std::int32_t>& order);
     void invalidate();
     void notifyObservers();
     std::size_t appendOwned();

@@ -201,7 +201,7 @@ void Engine::rebuild()
     storeBuildPositions(grid.origin);
     restoreHistories();
 
-    buildWallList(grid, cellStart);
+    buildWallList(grid, cellStart, order);
     for (std::size_t p = 0; p < walls_.nPatches(); ++p) wallDispAtBuild_[p] = walls_.patches[p].displacement;
     listValid_ = true;
     ++builds_;
@@ -250,10 +250,10 @@ void Engine::buildPairList
     const double sk = skin_;
     const std::int32_t firstGhost = static_cast<std::int32_t>(nOwned_);
 
-    // Positions, radii and indices in cell order: a cell's particles are
-    // contiguous, and so are those of the cells next to each other in z
+    // Positions and radii in cell order (as order holds the indices): a
+    // cell's particles are contiguous, and so are those of the cells next to
+    // each other in z
     std::vector<double> sx(np), sy(np), sz(np), sr(np);
-    std::vector<std::int32_t> sj(order.begin(), order.end());
     for (std::size_t oi = 0; oi < np; ++oi)
     {
         const std::int32_t i = order[oi];
@@ -286,10 +286,9 @@ void Engine::buildPairList
         std::copy(sy.begin() + first, sy.begin() + last, cy.begin() + nCand);
         std::copy(sz.begin() + first, sz.begin() + last, cz.begin() + nCand);
         std::copy(sr.begin() + first, sr.begin() + last, cr.begin() + nCand);
-        std::copy(sj.begin() + first, sj.begin() + last, cj.begin() + nCand);
+        std::copy(order.begin() + first, order.begin() + last, cj.begin() + nCand);
         nCand = m;
     };
-    gather(0, 0);
     static constexpr int runs[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
     int cPrev = -1;
     std::int32_t ownFirst = 0;
@@ -427,7 +426,10 @@ void Engine::restoreHistories()
     }
 }
 
-void Engine::buildWallList(const CellGrid& grid, const std::vector<std::int32_t>& cellStart)
+void Engine::buildWallList
+(
+    const CellGrid& grid, const std::vector<std::int32_t>& cellStart, const std::vector<std::int32_t>& order
+)
 {
     wallList_.clear();
     const std::size_t nt = walls_.nTriangles();
@@ -439,10 +441,7 @@ void Engine::buildWallList(const CellGrid& grid, const std::vector<std::int32_t>
     const double reach = rMax + skin_;
     const double halfDiag = 0.5*std::sqrt(3.0)*grid.h;
 
-    // Particle order within cells (identity when the particles are sorted).
-    std::vector<std::int32_t> order(np), fill(cellStart.begin(), cellStart.end() - 1);
-    for (std::size_t i = 0; i < np; ++i) order[fill[grid.indexOf(x_[i])]++] = static_cast<std::int32_t>(i);
-
+    // (order: the particles in cell order, cellStart: each cell's range in it)
     std::vector<WallPair> pairs;
     for (std::size_t t = 0; t < nt; ++t)
     {
