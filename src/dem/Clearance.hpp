@@ -46,10 +46,18 @@ private:
 //- Spheres at one moment (centres and radii, a radius grown by how far the
 //  sphere may have moved since), to bound from below the gap between a sphere
 //  and all the others.
+//
+//  The grown radii span orders of magnitude (a coasting particle's reach over
+//  a long step is millimetres, a fine one's a micrometre), so the spheres are
+//  kept in levels by radius, each a grid of its own, as in the hierarchical
+//  grids of polydisperse DEM (Ogarko & Luding, Comput. Phys. Commun. 183
+//  (2012) 931): a query searches each level only as far as its own largest
+//  radius requires, and only as far as the smallest gap found so far.
 class SphereSnapshot
 {
 public:
-    //- The first n spheres, in a grid of cells of side cellSize (> 0).
+    //- The first n spheres; cells of side cellSize (> 0) for the spheres of
+    //  radius up to cellSize, of the level's largest radius above it.
     void build
     (
         const std::vector<Vec3>& centre, const std::vector<double>& radius,
@@ -60,6 +68,8 @@ public:
     //- The smallest gap |x - c| - r - radius over the spheres other than id,
     //  or range if none is smaller than range.
     double gap(const Vec3& x, double r, std::int64_t id, double range) const;
+    //- The levels built (for tests).
+    std::size_t levels() const { return levels_.size(); }
 
 private:
     struct Entry
@@ -68,10 +78,16 @@ private:
         double r;
         std::int64_t id;
     };
-    CellGrid grid_;
-    std::vector<std::int32_t> start_;
-    std::vector<Entry> entries_, extra_;
-    double rMax_ = 0;
+    struct Level
+    {
+        CellGrid grid;
+        std::vector<std::int32_t> start;
+        std::vector<Entry> entries;
+        double rMax = 0;
+    };
+    std::vector<Level> levels_;
+    std::vector<Entry> extra_;
+    std::vector<std::int32_t> levelOf_, cellOf_;
 };
 
 } // namespace dem

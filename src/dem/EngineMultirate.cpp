@@ -179,11 +179,24 @@ bool Engine::clearOf(std::size_t i, double reach, double H)
     };
     const int kinds = settings_.particleCollisions ? 3 : 2;
     const double path = (*m.path)[i];
+    // Round-off allowance of a distance found afresh (1e4 ulps of the
+    // coordinates and more)
+    const double slack = 1e-9*r_[i];
     for (int k = 0; k < kinds; ++k)
     {
         const bool stale = k == 2 && (*m.epoch)[i] != m.snapEpoch;
         if (!stale && (*m.clear)[i][k] - (path - (*m.pathAt)[i][k]) >= need[k]) continue;
-        if (!stale && (*m.pathAt)[i][k] == path) return false;   // fresh already
+        // A distance found afresh would exceed the last one by at most the
+        // path since (it is a distance from a point, to fixed triangles or to
+        // the same snapshot): if that cannot reach the need, the step fails
+        // as the query would, and a particle that takes the fine step near a
+        // wall or in a stream does not query at every step
+        const bool found = (*m.pathAt)[i][k] >= 0;
+        if (!stale && found && (*m.clear)[i][k] + (path - (*m.pathAt)[i][k]) + slack < need[k])
+        {
+            if (k == 2 && m.s > m.snapStep) m.snapWanted = true;
+            return false;
+        }
         queryClearance(i, k);
         if ((*m.clear)[i][k] < need[k])
         {

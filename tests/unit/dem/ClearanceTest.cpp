@@ -103,3 +103,51 @@ TEST(Clearance, SpheresAgainstBruteForce)
     }
     EXPECT_LT(worst, 1e-15);
 }
+
+TEST(Clearance, SpheresOfManyReachesAgainstBruteForce)
+{
+    // As in a stream where most particles take the fine step and some coast
+    // (a sphere's radius grown by its long step's reach, up to millimetres):
+    // radii from 50 um to 5 mm, so that the snapshot has several levels,
+    // queried at the centres and at points between them, and with a range
+    // large and small. The gap must be brute force's to the last bit: it
+    // decides which particles coast, so a run must not depend on the cells.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    const std::size_t n = 4000;
+    std::vector<Vec3> c(n);
+    std::vector<double> r(n);
+    std::vector<std::int64_t> id(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        c[i] = Vec3(u(rng), u(rng), 0.5*u(rng))*0.03 - Vec3(0.01, 0.02, 0.0);
+        const double grow = u(rng) < 0.8 ? 0.0 : std::pow(10.0, -5 + 2.3*u(rng));
+        r[i] = 5e-5*(1 + u(rng)) + grow;
+        id[i] = static_cast<std::int64_t>(i);
+    }
+    SphereSnapshot snap;
+    snap.build(c, r, id, n, 8e-4);
+    EXPECT_GE(snap.levels(), 3u);
+    long below = 0;
+    for (const double range : {8e-4, 2e-2})
+    {
+        for (std::size_t q = 0; q < 3*n; ++q)
+        {
+            const std::size_t i = q % n;
+            const bool centre = q < n;
+            const Vec3 x = centre ? c[i] : Vec3(u(rng), u(rng), 0.6*u(rng))*0.032 - Vec3(0.011, 0.021, 0.001);
+            const double rq = centre ? r[i] : 1e-4*u(rng);
+            const std::int64_t self = centre ? id[i] : -1;
+            double exact = range;
+            for (std::size_t j = 0; j < n; ++j)
+            {
+                if (id[j] != self) exact = std::min(exact, (x - c[j]).norm() - rq - r[j]);
+            }
+            const double g = snap.gap(x, rq, self, range);
+            ASSERT_EQ(g, exact) << "query " << q << " at range " << range;
+            if (exact < range) ++below;
+        }
+    }
+    // Most queries find a sphere within the range (the test tests the search)
+    EXPECT_GT(below, 3*static_cast<long>(n));
+}
