@@ -102,6 +102,17 @@ void demCloud::evolveMultirate(const scalar t0, const scalar h, const label nSub
     // interpolation limit
     const scalar update = max(settings_.couplingSettings().interpolationUpdate, 0.01);
     block.range = max(8*rMax, 4*update*gMax(cells_.cellSizes()));
+    // The pair bound of the neighbours' motion relative to each other needs
+    // the bound of the acceleration out of contact: at slips up to 3 V (the
+    // gas seen, the cell-mean correction included, against the particle's
+    // own speed)
+    if (engine_.settings().particleCollisions)
+    {
+        block.accelBound = fluid_.accelerationBound
+        (
+            engine_, cells_, 3*block.speedBound, sources_.diameterRange().first
+        );
+    }
     engine_.beginMultirate(nSub, block);
     fluid_.multirateLimits(engine_, cells_);
 

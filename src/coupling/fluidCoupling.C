@@ -482,46 +482,6 @@ void fluidCoupling::multirateForces
 }
 
 
-void fluidCoupling::multirateLimits
-(
-    dem::Engine& engine,
-    const particleCells& cells
-) const
-{
-    const std::size_t n = engine.ownedCount();
-    const auto& v = engine.velocities();
-    const auto& r = engine.radii();
-    const bool modelB =
-        settings_.formulation == demSettings::couplingFormulation::B;
-    const bool meanDiameter = dSauter_.size() > 0;
-    const scalar update = max(settings_.interpolationUpdate, 0.01);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const label c = cells.cell(i);
-        if (c < 0)
-        {
-            continue;
-        }
-        const vector vi(v[i].x(), v[i].y(), v[i].z());
-        const fluid::DragInput in
-        {
-            2*r[i], alphac_[c], rhoF_, muF_, mag(U_[c] - vi)
-        };
-        scalar K = drag_->K(in, meanDiameter ? dSauter_[c] : 0);
-        if (modelB)
-        {
-            K /= alphac_[c];
-        }
-        scalar maxTime = K > 0 ? 0.05*engine.mass(i)/K : GREAT;
-        if (dispersion_)
-        {
-            maxTime = min(maxTime, dispersion_->timeLimit(i, c, U_[c], vi, 0));
-        }
-        engine.setMultirateLimits(i, update*cells.cellSize(c), maxTime);
-    }
-}
-
-
 void fluidCoupling::multirateSubStep
 (
     const dem::Engine& engine,

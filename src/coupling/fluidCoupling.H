@@ -188,6 +188,16 @@ public:
     //  long step from its cell (the gas velocity of the cell for the drag
     //  response time), so that its first step respects them too
     void multirateLimits(dem::Engine& engine, const particleCells& cells) const;
+    //- The bound of the acceleration of a particle out of contact [m/s^2]
+    //  at slips up to slip [m/s], the particles that may appear counted at
+    //  diameter dNew (0: none)
+    scalar accelerationBound
+    (
+        const dem::Engine& engine,
+        const particleCells& cells,
+        scalar slip,
+        scalar dNew
+    ) const;
 
     //- Multirate: the end of a fine step, after the due particles' forces
     //  are final: their exchanges enter the sums, weighted by their steps

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 namespace dem {
 
@@ -101,10 +102,18 @@ std::pair<const std::int32_t*, const std::int32_t*> TriangleClearance::near(cons
 void SphereSnapshot::build
 (
     const std::vector<Vec3>& centre, const std::vector<double>& radius,
-    const std::vector<std::int64_t>& id, std::size_t n, double cellSize
+    const std::vector<std::int64_t>& id, std::size_t n, double cellSize,
+    const SphereLines* lines
 )
 {
     extra_.clear();
+    hasLines_ = lines && lines->accelBound > 0;
+    if (hasLines_)
+    {
+        V_ = lines->speedBound;
+        A_ = lines->accelBound;
+        margin_ = lines->margin;
+    }
     for (Level& l : levels_)
     {
         l.entries.clear();
@@ -172,8 +181,17 @@ void SphereSnapshot::build
     {
         const std::size_t L = static_cast<std::size_t>(levelOf_[i]);
         const std::int32_t k = fill[L][static_cast<std::size_t>(cellOf_[i])]++;
-        levels_[L].entries[static_cast<std::size_t>(k)] = {centre[i], radius[i], id[i]};
+        Entry& e = levels_[L].entries[static_cast<std::size_t>(k)];
+        e = {centre[i], radius[i], id[i]};
+        if (hasLines_)
+        {
+            e.p = (*lines->p)[i];
+            e.w = (*lines->w)[i];
+            e.rPlain = (*lines->radius)[i];
+            e.B = std::min(std::max((*lines->own)[i], 0.0), lines->horizon);
+        }
     }
+    if (hasLines_) findLineTimes(*lines);
 }
 
 void SphereSnapshot::add(const Vec3& centre, double radius, std::int64_t id)
@@ -181,23 +199,19 @@ void SphereSnapshot::add(const Vec3& centre, double radius, std::int64_t id)
     extra_.push_back({centre, radius, id});
 }
 
-double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double range) const
+template<class F, class L>
+void SphereSnapshot::visit(const Vec3& x, double r, const L& limit, const F& f) const
 {
-    double g = range;
-    for (const Entry& e : extra_)
-    {
-        if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
-    }
     for (const Level& l : levels_)
     {
         if (l.entries.empty()) continue;
         const CellGrid& grid = l.grid;
         const std::vector<Entry>& entries = l.entries;
         const std::vector<std::int32_t>& start = l.start;
-        // A sphere of this level farther than g + r + rMax along any axis
-        // has a gap above g (the bound grown by a few ulps against the
+        // A sphere of this level farther than limit + r + rMax along any axis
+        // is beyond the limit (the bound grown by a few ulps against the
         // round-off of the cell arithmetic)
-        const auto half = [&] { return (g + r + l.rMax)*(1 + 1e-12) + 1e-12*grid.h; };
+        const auto half = [&] { return (limit() + r + l.rMax)*(1 + 1e-12) + 1e-12*grid.h; };
         const auto column = [&](int ix, int iy)
         {
             const double w = half();
@@ -208,8 +222,7 @@ double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double rang
             const int first = grid.index(ix, iy, z0), last = grid.index(ix, iy, z1);
             for (std::int32_t k = start[static_cast<std::size_t>(first)]; k < start[static_cast<std::size_t>(last) + 1]; ++k)
             {
-                const Entry& e = entries[static_cast<std::size_t>(k)];
-                if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
+                f(entries[static_cast<std::size_t>(k)]);
             }
         };
         int c0[3], c1[3];
@@ -237,7 +250,212 @@ double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double rang
             }
         }
     }
+}
+
+double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double range) const
+{
+    double g = range;
+    for (const Entry& e : extra_)
+    {
+        if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
+    }
+    visit(x, r, [&] { return g; }, [&](const Entry& e)
+    {
+        if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
+    });
     return g;
+}
+
+namespace {
+
+//- The smallest |P + Q u| over u in [u0, u1].
+double closest(const Vec3& P, const Vec3& Q, double u0, double u1)
+{
+    const double q2 = Q.squaredNorm();
+    double u = q2 > 0 ? -P.dot(Q)/q2 : u0;
+    u = std::min(std::max(u, u0), u1);
+    return (P + u*Q).norm();
+}
+
+//- The first u >= 0 with |P + Q u| <= R (infinity if none).
+double firstWithin(const Vec3& P, const Vec3& Q, double R)
+{
+    const double c = P.squaredNorm() - R*R;
+    if (c <= 0) return 0;
+    const double a = Q.squaredNorm(), b = P.dot(Q);
+    if (!(a > 0) || b >= 0) return std::numeric_limits<double>::infinity();
+    const double disc = b*b - a*c;
+    if (disc < 0) return std::numeric_limits<double>::infinity();
+    // The smaller root, in the form that does not cancel
+    return c/(-b + std::sqrt(disc));
+}
+
+} // namespace
+
+void SphereSnapshot::findLineTimes(const SphereLines& lines)
+{
+    // B_j, the earliest time sphere j may leave its line, is at least its
+    // own time and, for each sphere k it could meet, the time the lines of
+    // the two come within contact; and if k leaves its line at B_k, it
+    // moves on at V at most, so it cannot reach j before B_k + D/(2V + |Q|)
+    // (D the lines' gap at B_k, Q their relative velocity). Dijkstra's
+    // order over these bounds gives the largest B that holds for all: the
+    // first sphere to leave its line does so at a contact, which the lines
+    // (or a sphere that left its line before it) must have allowed.
+    const double V = lines.speedBound, A = lines.accelBound, T = lines.horizon;
+    const double eMax = 0.5*A*T*T;
+    std::vector<Entry*> all;
+    double rMax = 0;
+    for (Level& l : levels_)
+    {
+        for (Entry& e : l.entries)
+        {
+            all.push_back(&e);
+            rMax = std::max(rMax, e.rPlain);
+        }
+    }
+    const std::size_t n = all.size();
+    std::vector<std::int32_t> first(n + 1, 0), other;
+    if (n == 0) return;
+    // Pairs whose lines may come within contact within the horizon, from a
+    // grid of the lines' points (their plain radii: the cells are small)
+    const double reach = 2*V*T + 2*eMax + margin_;
+    const double cut = reach + 2*rMax;
+    Vec3 lo = all[0]->p, hi = all[0]->p;
+    for (const Entry* e : all)
+    {
+        lo = lo.cwiseMin(e->p);
+        hi = hi.cwiseMax(e->p);
+    }
+    const CellGrid grid = CellGrid::covering(lo, hi, cut, std::max(64.0, 4.0*static_cast<double>(n)));
+    std::vector<std::int32_t> start(grid.cellCount() + 1, 0), cellOf(n), order(n);
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        cellOf[j] = grid.indexOf(all[j]->p);
+        ++start[static_cast<std::size_t>(cellOf[j]) + 1];
+    }
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+    {
+        std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t j = 0; j < n; ++j) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(cellOf[j])]++)] = static_cast<std::int32_t>(j);
+    }
+    for (std::size_t j = 0; j < n; ++j)
+    {
+        Entry& ej = *all[j];
+        first[j] = static_cast<std::int32_t>(other.size());
+        int c0[3], c1[3];
+        const Vec3 w = Vec3::Constant(cut*(1 + 1e-12));
+        if (!grid.cellRange(ej.p - w, ej.p + w, c0, c1)) continue;
+        for (int ix = c0[0]; ix <= c1[0]; ++ix)
+        for (int iy = c0[1]; iy <= c1[1]; ++iy)
+        {
+            const int f0 = grid.index(ix, iy, c0[2]), f1 = grid.index(ix, iy, c1[2]);
+            for (std::int32_t q = start[static_cast<std::size_t>(f0)]; q < start[static_cast<std::size_t>(f1) + 1]; ++q)
+            {
+                const std::int32_t k = order[static_cast<std::size_t>(q)];
+                const Entry& ek = *all[static_cast<std::size_t>(k)];
+                if (static_cast<std::size_t>(k) == j) continue;
+                const Vec3 P = ej.p - ek.p;
+                if (P.norm() - ej.rPlain - ek.rPlain >= reach) continue;
+                const Vec3 Q = ej.w - ek.w;
+                const double R = ej.rPlain + ek.rPlain + margin_ + 2*eMax;
+                ej.B = std::min(ej.B, firstWithin(P, Q, R));
+                other.push_back(k);
+            }
+        }
+    }
+    first[n] = static_cast<std::int32_t>(other.size());
+    using Item = std::pair<double, std::int32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (std::size_t j = 0; j < all.size(); ++j) queue.push({all[j]->B, static_cast<std::int32_t>(j)});
+    std::vector<char> done(all.size(), 0);
+    while (!queue.empty())
+    {
+        const Item top = queue.top();
+        queue.pop();
+        const std::size_t k = static_cast<std::size_t>(top.second);
+        if (done[k] || top.first > all[k]->B) continue;
+        done[k] = 1;
+        const Entry& ek = *all[k];
+        if (!(ek.B < T)) continue;
+        for (std::int32_t q = first[k]; q < first[k + 1]; ++q)
+        {
+            Entry& ej = *all[static_cast<std::size_t>(other[static_cast<std::size_t>(q)])];
+            if (done[static_cast<std::size_t>(other[static_cast<std::size_t>(q)])]) continue;
+            const Vec3 P = ej.p - ek.p, Q = ej.w - ek.w;
+            const double D = (P + ek.B*Q).norm() - (ej.rPlain + ek.rPlain + margin_ + 2*eMax);
+            const double B = ek.B + std::max(D, 0.0)/(2*V + Q.norm());
+            if (B < ej.B)
+            {
+                ej.B = B;
+                queue.push({B, other[static_cast<std::size_t>(q)]});
+            }
+        }
+    }
+}
+
+double SphereSnapshot::lineTime(std::int64_t id) const
+{
+    for (const Level& l : levels_)
+    {
+        for (const Entry& e : l.entries)
+        {
+            if (e.id == id) return e.B;
+        }
+    }
+    return std::numeric_limits<double>::infinity();
+}
+
+int SphereSnapshot::clearLevels
+(
+    const Vec3& x, const Vec3& v, double a, double r, std::int64_t id,
+    double t, double dt, int kMax, double margin
+) const
+{
+    int k = std::min(kMax, 40);
+    const double speed = v.norm();
+    // Per level: the step and the V-bound's need (as gap() is compared with)
+    double Hs[41], needs[41];
+    for (int q = 0; q <= k; ++q)
+    {
+        Hs[q] = std::ldexp(dt, q);
+        needs[q] = speed*Hs[q] + 0.5*a*Hs[q]*Hs[q] + margin + V_*(t + Hs[q]);
+    }
+    // Clear of sphere e for 2^level dt: by the centres alone, or by its line
+    const auto clearOf = [&](const Entry& e, int level, bool line)
+    {
+        const double H = Hs[level], te = t + H;
+        if ((x - e.c).norm() - r - e.r >= needs[level]) return true;
+        if (!line) return false;
+        const double eI = 0.5*a*H*H;
+        const double R = r + e.rPlain + margin + eI;
+        if (e.B > t)
+        {
+            // On its line until min(te, B)
+            const double s1 = std::min(te, e.B);
+            const Vec3 P = x - (e.p + t*e.w), Q = v - e.w;
+            if (closest(P, Q, 0, s1 - t) < R + 0.5*A_*s1*s1) return false;
+        }
+        if (e.B < te)
+        {
+            // Within V (s - B) of where its line was at B
+            const double B = std::max(e.B, 0.0);
+            const Vec3 P = x - (e.p + B*e.w);
+            const double u0 = std::max(B - t, 0.0);
+            if (closest(P, v, u0, H) < R + 0.5*A_*B*B + V_*(te - B)) return false;
+        }
+        return true;
+    };
+    for (const Entry& e : extra_)
+    {
+        while (k > 0 && e.id != id && !clearOf(e, k, false)) --k;
+    }
+    if (k == 0) return 0;
+    visit(x, r, [&] { return needs[k]; }, [&](const Entry& e)
+    {
+        while (k > 0 && e.id != id && !clearOf(e, k, hasLines_)) --k;
+    });
+    return k;
 }
 
 } // namespace dem

@@ -43,6 +43,25 @@ private:
     double cap_ = 0;
 };
 
+//- How the spheres of a snapshot move on (SphereSnapshot::build), for a
+//  bound on their motion relative to each other: a sphere is on its line
+//  p + w s (s the time since the snapshot) within A s^2/2 until it touches
+//  something, and the snapshot finds, for each sphere, a time B before which
+//  none can have left its line (below).
+struct SphereLines
+{
+    const std::vector<Vec3>* p = nullptr;      //!< centre at the snapshot's time
+    const std::vector<Vec3>* w = nullptr;      //!< velocity then
+    const std::vector<double>* radius = nullptr;   //!< the plain radius
+    //- The earliest time (after the snapshot) it may leave its line for a
+    //  reason of its own: a wall, a foreign surface, a contact it is in (0)
+    const std::vector<double>* own = nullptr;
+    double speedBound = 0;    //!< V: no sphere moves faster [m/s]
+    double accelBound = 0;    //!< A: none out of contact accelerates faster [m/s^2]
+    double horizon = 0;       //!< the times B are found up to this [s]
+    double margin = 0;        //!< added to every contact distance [m]
+};
+
 //- Spheres at one moment (centres and radii, a radius grown by how far the
 //  sphere may have moved since), to bound from below the gap between a sphere
 //  and all the others.
@@ -61,15 +80,30 @@ public:
     void build
     (
         const std::vector<Vec3>& centre, const std::vector<double>& radius,
-        const std::vector<std::int64_t>& id, std::size_t n, double cellSize
+        const std::vector<std::int64_t>& id, std::size_t n, double cellSize,
+        const SphereLines* lines = nullptr
     );
-    //- One more sphere (kept in a list that every query searches).
+    //- One more sphere (kept in a list that every query searches; no line).
     void add(const Vec3& centre, double radius, std::int64_t id);
     //- The smallest gap |x - c| - r - radius over the spheres other than id,
     //  or range if none is smaller than range.
     double gap(const Vec3& x, double r, std::int64_t id, double range) const;
     //- The levels built (for tests).
     std::size_t levels() const { return levels_.size(); }
+    //- With lines: the largest k <= kMax (0 if none) such that a sphere of
+    //  radius r, id, that moves as x + v u within a u^2/2 for u in [0, 2^k dt]
+    //  from the time t after the snapshot, keeps clear of every other sphere
+    //  by margin: by the lines before their times B, by the speed bound V
+    //  after them, and by rho_j + V (t + 2^k dt) from the centres c_j alone
+    //  (the bound of gap()).
+    int clearLevels
+    (
+        const Vec3& x, const Vec3& v, double a, double r, std::int64_t id,
+        double t, double dt, int kMax, double margin
+    ) const;
+    bool hasLines() const { return hasLines_; }
+    //- The time B of the sphere with this id (infinity if none; tests).
+    double lineTime(std::int64_t id) const;
 
 private:
     struct Entry
@@ -77,6 +111,9 @@ private:
         Vec3 c;
         double r;
         std::int64_t id;
+        // With lines: centre and velocity at the snapshot, plain radius, B
+        Vec3 p = Vec3::Zero(), w = Vec3::Zero();
+        double rPlain = 0, B = 0;
     };
     struct Level
     {
@@ -88,6 +125,13 @@ private:
     std::vector<Level> levels_;
     std::vector<Entry> extra_;
     std::vector<std::int32_t> levelOf_, cellOf_;
+    bool hasLines_ = false;
+    double V_ = 0, A_ = 0, margin_ = 0;   //!< of the lines
+    //- Calls f(entry) for the entries of the levels that may lie within
+    //  limit() of the sphere (x, r) (limit re-read as it shrinks)
+    template<class F, class L>
+    void visit(const Vec3& x, double r, const L& limit, const F& f) const;
+    void findLineTimes(const SphereLines& lines);
 };
 
 } // namespace dem

@@ -24,6 +24,7 @@
 #include "dem/ContactLaws.hpp"
 #include "dem/Error.hpp"
 #include "dem/Materials.hpp"
+#include "dem/MultirateState.hpp"
 #include "dem/ParticleArrays.hpp"
 #include "dem/Sphere.hpp"
 #include "dem/TimeStep.hpp"
@@ -88,20 +89,6 @@ struct RandomInsertion
     Vec3 velocity = Vec3::Zero();
     std::uint64_t seed = 1;
     int maxAttemptsPerParticle = 1000;
-};
-
-//- What a block of multirate steps needs to know (Engine::beginMultirate).
-struct MultirateBlock
-{
-    //- No particle moves faster than this during the block [m/s] (checked at
-    //  every step of every particle; a faster one stops the run).
-    double speedBound = 0;
-    //- How far clearances are looked for [m] (> 0): the largest distance one
-    //  long step may use. Larger: longer steps, costlier queries.
-    double range = 0;
-    //- The largest radius of the particles that may appear during the block
-    //  [m] at the foreign surfaces (setForeignSurfaces).
-    double newcomerRadius = 0;
 };
 
 //- Tangential history of one particle-particle contact (restart, tests).
@@ -516,9 +503,14 @@ private:
     std::vector<double> smallestRadii(const std::vector<double>& minRadius, double& vMax) const;
     enum class Stage { KickDrift, Kick, KickKickDrift };
     template<Stage S> void integrate();
-    void computeForces(double dtHistory, bool commitWalls);
+    //- active: the particles whose pairs count (null: all)
+    void computeForces(double dtHistory, bool commitWalls, const std::uint8_t* active = nullptr);
     //- set: only these particles' pairs ({particle, its first list entry}; multirate)
-    void pairForces(double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set = nullptr);
+    void pairForces
+    (
+        double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set = nullptr,
+        const std::uint8_t* active = nullptr
+    );
     // The forces of the nt touching pairs of a block (pairForces fills their
     // particles, list entries, separations and radii), in list order.
     // Hertz-Mindlin pairs without rolling resistance go through the vectorised
@@ -631,47 +623,19 @@ private:
     std::size_t nOwned_ = 0;
     std::function<void()> beforeForces_;
 
-    // Multirate stepping (EngineMultirate.cpp).
-    struct Multirate
-    {
-        bool active = false;
-        bool planned = false;
-        bool newcomers = false;
-        bool partial = false;      //!< the lists hold the fine particles only (rebuildFine)
-        bool bucketsValid = false; //!< buckets hold every owned particle's index (no removal since)
-        std::size_t ownedAtPlan = 0;
-        std::vector<std::vector<std::int32_t>> buckets;   //!< per fine step: the particles due then
-        long nFine = 0, s = 0;
-        long snapEvery = 1, snapStep = 0;
-        bool snapWanted = false;   //!< a pair clearance failed on an aged snapshot
-        std::int32_t snapEpoch = 0;
-        long particleSteps = 0;
-        MultirateBlock block;
-        double builtCap = 0;
-        TriangleClearance walls, foreign;
-        std::vector<Vec3> foreignA, foreignB, foreignC;
-        bool foreignBuilt = false;
-        SphereSnapshot snapshot;
-        std::vector<std::int32_t> due, again;
-        std::vector<std::array<std::int32_t, 2>> listedFirst;   //!< rebuildFine's particles, first entries
-        std::vector<Vec3> centreScratch;
-        std::vector<double> radiusScratch;
-        // Per particle (registered arrays, made at the first block).
-        ParticleArray<std::int32_t>* next = nullptr;   //!< fine step its next step starts at (-1: new)
-        ParticleArray<std::int32_t>* steps = nullptr;  //!< fine steps of its current step
-        ParticleArray<std::int32_t>* epoch = nullptr;  //!< snapshot of its cached pair gap
-        ParticleArray<double>* path = nullptr;         //!< distance moved in the block (bound)
-        //- Clearances (centre distance - radius) and the path when found
-        ParticleArray<std::array<double, 3>>* clear = nullptr;
-        ParticleArray<std::array<double, 3>>* pathAt = nullptr;
-        ParticleArray<double>* claim = nullptr;        //!< reach of its current step
-        ParticleArray<Vec3>* claimCentre = nullptr;    //!< its position at the step's start
-        ParticleArray<std::uint8_t>* listed = nullptr; //!< in the neighbour and wall lists
-        ParticleArray<float>* maxDist = nullptr;       //!< caller's limits
-        ParticleArray<float>* maxTime = nullptr;
-    };
+    // Multirate stepping (EngineMultirate.cpp, MultirateState.hpp).
+    using Multirate = MultirateState;
     Multirate mr_;
-    bool clearOf(std::size_t i, double reach, double H);
+    //- The pair bound of the neighbours' lines for one choice of a step:
+    //  the largest level it allows (-1: not asked yet), up to top
+    struct RelativeBound
+    {
+        int k, top;
+        double accel;
+    };
+    bool clearOf(std::size_t i, double reach, double H, int level, RelativeBound& rel);
+    bool relativeClear(std::size_t i, int level, RelativeBound& rel);
+    SphereLines snapshotLines();
     //- Clearance k (0 walls, 1 foreign surfaces, 2 particles) of particle i afresh
     void queryClearance(std::size_t i, int k);
     void refreshSnapshot();
@@ -680,6 +644,7 @@ private:
     void rebuildFine(const std::vector<std::int32_t>& fine);
     int chooseSteps(std::size_t i, int kMax, double accel);
     [[noreturn]] void speedTrouble(std::size_t i) const;
+    [[noreturn]] void accelTrouble(std::size_t i, double a) const;
 };
 
 template<class T>

@@ -11,7 +11,7 @@ namespace dem {
 
 // =================================================================== forces
 
-void Engine::computeForces(double dtHistory, bool commitWalls)
+void Engine::computeForces(double dtHistory, bool commitWalls, const std::uint8_t* active)
 {
     if (!forcesZeroed_)
     {
@@ -25,11 +25,14 @@ void Engine::computeForces(double dtHistory, bool commitWalls)
         std::fill(t_.begin() + nOwned_, t_.end(), Vec3::Zero());
     }
     forcesZeroed_ = false;
-    pairForces(dtHistory);
+    pairForces(dtHistory, nullptr, active);
     wallForces(dtHistory, commitWalls);
 }
 
-void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set)
+void Engine::pairForces
+(
+    double dtHistory, const std::vector<std::array<std::int32_t, 2>>* set, const std::uint8_t* active
+)
 {
     // Two passes over blocks of touching pairs. The first walks the list
     // entries and keeps those that touch (a short loop without a branch that
@@ -90,7 +93,10 @@ void Engine::pairForces(double dtHistory, const std::vector<std::array<std::int3
             const std::size_t j3 = 3*static_cast<std::size_t>(j);
             const double rj = r[j], sumR = ri + rj;
             const double dx = xi0 - xd[j3], dy = xi1 - xd[j3 + 1], dz = xi2 - xd[j3 + 2];
-            const bool touching = dx*dx + dy*dy + dz*dz < sumR*sumR;
+            bool touching = dx*dx + dy*dy + dz*dz < sumR*sumR;
+            // Multirate: a pair with a coasting particle cannot touch (its
+            // position is that of its step's end, not of now)
+            if (active) touching = touching && active[i] && active[j];
             // Not touching: the contact (if any) has ended, forget its history.
             if ((!touching) & ((e.xi[0] != 0.0f) | (e.xi[1] != 0.0f) | (e.xi[2] != 0.0f)))
                 e.xi[0] = e.xi[1] = e.xi[2] = 0.0f;

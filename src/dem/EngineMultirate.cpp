@@ -60,6 +60,8 @@ void Engine::beginMultirate(long nFine, const MultirateBlock& block)
         fail("beginMultirate: range = ", block.range, " m is not allowed (must be > 0)");
     if (!(block.newcomerRadius >= 0) || !std::isfinite(block.newcomerRadius))
         fail("beginMultirate: newcomerRadius = ", block.newcomerRadius, " m is not allowed (must be >= 0)");
+    if (!(block.accelBound >= 0) || !std::isfinite(block.accelBound))
+        fail("beginMultirate: accelBound = ", block.accelBound, " m/s^2 is not allowed (must be >= 0)");
     for (const WallPatch& p : walls_.patches)
     {
         if (p.velocity.squaredNorm() > 0)
@@ -104,6 +106,7 @@ void Engine::beginMultirate(long nFine, const MultirateBlock& block)
     m.snapEvery = 1;
     while (2*m.snapEvery <= nFine && block.speedBound*static_cast<double>(2*m.snapEvery)*dt_ <= 0.5*block.range) m.snapEvery *= 2;
     m.snapStep = -1;
+    m.linesAsked = 0;
     ++m.snapEpoch;
     m.next->fill(0);
     m.steps->fill(1);
@@ -142,10 +145,91 @@ void Engine::refreshSnapshot()
         m.centreScratch[i] = mid ? (*m.claimCentre)[i] : x_[i];
         m.radiusScratch[i] = r_[i] + (mid ? (*m.claim)[i] : 0.0);
     }
-    m.snapshot.build(m.centreScratch, m.radiusScratch, id_, n, std::max(m.block.range, 1e-12));
+    // The lines where the speed bound alone failed for more than one
+    // particle in 32 in the last snapshot's time (dense streams): they cost
+    // a pass over every particle, which a dilute flow's few close pairs do
+    // not repay
+    const bool withLines = m.block.accelBound > 0 && 32*m.linesAsked > static_cast<long>(n);
+    m.linesAsked = 0;
+    SphereLines lines;
+    if (withLines) lines = snapshotLines();
+    m.snapshot.build
+    (
+        m.centreScratch, m.radiusScratch, id_, n, std::max(m.block.range, 1e-12),
+        withLines ? &lines : nullptr
+    );
     m.snapStep = m.s;
     m.snapWanted = false;
     ++m.snapEpoch;
+}
+
+SphereLines Engine::snapshotLines()
+{
+    // Each particle's line from the snapshot on: its centre and velocity
+    // now (a particle in mid-step on its step's parabola), and how long it
+    // surely keeps to it on its own: not if it touches something now, else
+    // until its line, within A s^2/2, could reach a wall, or a particle
+    // appearing at a foreign surface could reach it (physics 1.7)
+    Multirate& m = mr_;
+    const std::size_t n = nOwned_;
+    const double V = m.block.speedBound, A = m.block.accelBound;
+    // Up to the next snapshot (an aligned step of at most snapEvery fine
+    // steps that starts before it ends by then)
+    const double T = static_cast<double>(m.snapEvery)*dt_;
+    const double eMax = 0.5*A*T*T;
+    const double tSnap = static_cast<double>(m.s)*dt_;
+    m.lineP.resize(n);
+    m.lineW.resize(n);
+    m.plainScratch.resize(n);
+    m.ownScratch.resize(n);
+    double rMax = 0;
+    for (std::size_t i = 0; i < n; ++i) rMax = std::max(rMax, r_[i]);
+    const double margin = 1e-3*rMax;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        Vec3 p = x_[i], w = v_[i];
+        const bool mid = (*m.next)[i] > m.s;
+        if (mid)
+        {
+            const int steps = (*m.steps)[i];
+            const double H = steps*dt_;
+            const double tau = tSnap - static_cast<double>((*m.next)[i] - steps)*dt_;
+            const Vec3 a = extForce(i)*invMass_[i] + gravity_;
+            const Vec3 v0 = v_[i] - H*a;
+            p = (*m.claimCentre)[i] + tau*v0 + (0.5*tau*tau)*a;
+            w = v0 + tau*a;
+        }
+        double own = T;
+        if (!mid && f_[i].squaredNorm() > 0) own = 0;
+        else
+        {
+            const double speed = w.norm();
+            if (walls_.nTriangles())
+            {
+                const double d = m.walls.distance(p) - r_[i] - margin - eMax;
+                own = std::min(own, d > 0 ? d/std::max(speed, 1e-300) : 0.0);
+            }
+            if (!m.foreign.empty())
+            {
+                const double d = m.foreign.distance(p) - r_[i] - 2*m.block.newcomerRadius - V*dt_ - margin - eMax;
+                own = std::min(own, d > 0 ? d/(speed + V) : 0.0);
+            }
+        }
+        m.lineP[i] = p;
+        m.lineW[i] = w;
+        m.plainScratch[i] = r_[i];
+        m.ownScratch[i] = own;
+    }
+    SphereLines lines;
+    lines.p = &m.lineP;
+    lines.w = &m.lineW;
+    lines.radius = &m.plainScratch;
+    lines.own = &m.ownScratch;
+    lines.speedBound = V;
+    lines.accelBound = A;
+    lines.horizon = T;
+    lines.margin = margin;
+    return lines;
 }
 
 void Engine::queryClearance(std::size_t i, int k)
@@ -164,7 +248,7 @@ void Engine::queryClearance(std::size_t i, int k)
     (*m.pathAt)[i][k] = (*m.path)[i];
 }
 
-bool Engine::clearOf(std::size_t i, double reach, double H)
+bool Engine::clearOf(std::size_t i, double reach, double H, int level, RelativeBound& rel)
 {
     Multirate& m = mr_;
     const double V = m.block.speedBound;
@@ -194,12 +278,14 @@ bool Engine::clearOf(std::size_t i, double reach, double H)
         const bool found = (*m.pathAt)[i][k] >= 0;
         if (!stale && found && (*m.clear)[i][k] + (path - (*m.pathAt)[i][k]) + slack < need[k])
         {
+            if (k == 2 && relativeClear(i, level, rel)) continue;
             if (k == 2 && m.s > m.snapStep) m.snapWanted = true;
             return false;
         }
         queryClearance(i, k);
         if ((*m.clear)[i][k] < need[k])
         {
+            if (k == 2 && relativeClear(i, level, rel)) continue;
             // The neighbours' snapshot has aged (V (t - t_snap) of the bound):
             // a fresh one may allow the step (multiratePlan renews it)
             if (k == 2 && m.s > m.snapStep) m.snapWanted = true;
@@ -209,9 +295,31 @@ bool Engine::clearOf(std::size_t i, double reach, double H)
     return true;
 }
 
+bool Engine::relativeClear(std::size_t i, int level, RelativeBound& rel)
+{
+    // The pair bound from the neighbours' lines (found once per choice of a
+    // step: the largest level it allows)
+    Multirate& m = mr_;
+    if (rel.k < 0)
+    {
+        ++m.linesAsked;
+        if (!m.snapshot.hasLines())
+        {
+            rel.k = 0;
+            return false;
+        }
+        const double t = static_cast<double>(m.s - m.snapStep)*dt_;
+        rel.k = m.snapshot.clearLevels(x_[i], v_[i], rel.accel, r_[i], id_[i], t, dt_, rel.top, 1e-3*r_[i]);
+        ++m.relQueries;
+        if (rel.k > 0) ++m.relPasses;
+    }
+    return level <= rel.k;
+}
+
 int Engine::chooseSteps(std::size_t i, int kMax, double accel)
 {
     Multirate& m = mr_;
+    RelativeBound rel{-1, kMax, accel};
     const double speed = v_[i].norm();
     const double maxDist = (*m.maxDist)[i], maxTime = (*m.maxTime)[i];
     for (int k = kMax; k >= 1; --k)
@@ -220,7 +328,7 @@ int Engine::chooseSteps(std::size_t i, int kMax, double accel)
         if (H > maxTime) continue;
         const double reach = speed*H + 0.5*accel*H*H;
         if (reach > maxDist) continue;
-        if (clearOf(i, reach, H)) return 1 << k;
+        if (clearOf(i, reach, H, k, rel)) return 1 << k;
     }
     return 1;
 }
@@ -304,7 +412,10 @@ const std::vector<std::int32_t>& Engine::multirateCheck()
         const double H = n*dt_;
         const double accel = (extForce(i)*invMass_[i] + gravity_).norm();
         const double reach = v_[i].norm()*H + 0.5*accel*H*H;
-        if (reach <= (*m.maxDist)[i] && clearOf(i, reach, H)) continue;
+        int level = 0;
+        while ((1 << level) < n) ++level;
+        RelativeBound rel{-1, level, accel};
+        if (reach <= (*m.maxDist)[i] && clearOf(i, reach, H, level, rel)) continue;
         int k = 0;
         while ((1 << (k + 1)) < n) ++k;     // one level down, and below if needed
         (*m.steps)[i] = k > 0 ? chooseSteps(i, k, accel) : 1;
@@ -337,6 +448,12 @@ void Engine::multirateStep()
         {
             // Opening half kick and drift of the fine step
             fine.push_back(i);
+            if (m.block.accelBound > 0 && f_[i].squaredNorm() == 0)
+            {
+                // Out of contact (in one, a particle leaves its line anyway)
+                const double a = (extForce(i)*invMass_[i] + g).norm();
+                if (a > m.block.accelBound) accelTrouble(i, a);
+            }
             const double invI = Sphere::invInertia(invMass_[i], r_[i]);
             v_[i] += h*((f_[i] + extForce(i))*invMass_[i] + g);
             w_[i] += (h*invI)*(t_[i] + extTorque(i));
@@ -356,6 +473,7 @@ void Engine::multirateStep()
             // contact force: none can act within the step)
             const double H = n*dt;
             const Vec3 a = extForce(i)*invMass_[i] + g;
+            if (m.block.accelBound > 0 && a.norm() > m.block.accelBound) accelTrouble(i, a.norm());
             const double reach = v_[i].norm()*H + 0.5*a.norm()*H*H;
             v_[i] += (0.5*H)*a;
             x_[i] += H*v_[i];
@@ -377,6 +495,11 @@ void Engine::multirateStep()
     if (beforeForces_) beforeForces_();
     if (!fine.empty() || !contacts_.empty())
     {
+        // The pairs that may touch: of fine particles and ghosts (a coasting
+        // particle's position is that of its step's end)
+        m.touchable.resize(x_.size(), 0);
+        std::fill(m.touchable.begin() + static_cast<std::ptrdiff_t>(nOwned_), m.touchable.end(), 1);
+        for (const std::int32_t i : fine) m.touchable[static_cast<std::size_t>(i)] = 1;
         bool unlisted = false;
         for (const std::int32_t i : fine) unlisted = unlisted || !(*m.listed)[i];
         if (unlisted || !listValid_ || std::sqrt(maxDisp2_) + buildTolerance_ > 0.5*skin_)
@@ -402,13 +525,17 @@ void Engine::multirateStep()
             std::fill(f_.begin() + static_cast<std::ptrdiff_t>(nOwned_), f_.end(), Vec3::Zero());
             std::fill(t_.begin() + static_cast<std::ptrdiff_t>(nOwned_), t_.end(), Vec3::Zero());
             forcesZeroed_ = false;
-            pairForces(dt_, &m.listedFirst);
+            pairForces(dt_, &m.listedFirst, m.touchable.data());
             wallForces(dt_, true);
         }
         else
         {
-            computeForces(dt_, true);
+            computeForces(dt_, true, m.touchable.data());
         }
+        // All zero again between steps (the ghosts and owned particles may
+        // change places before the next)
+        for (const std::int32_t i : fine) m.touchable[static_cast<std::size_t>(i)] = 0;
+        std::fill(m.touchable.begin() + static_cast<std::ptrdiff_t>(nOwned_), m.touchable.end(), 0);
     }
     else
     {
@@ -524,6 +651,15 @@ double Engine::contactShare() const
         if (f_[i].squaredNorm() > 0) ++n;
     }
     return static_cast<double>(n)/static_cast<double>(nOwned_);
+}
+
+void Engine::accelTrouble(std::size_t i, double a) const
+{
+    fail("multirate stepping at step ", stepCount_ + 1, " (t = ", time_, " s): particle id ", id_[i],
+        " at ", str(x_[i]), " accelerates at ", a, " m/s^2 out of contact, more than the block's bound ",
+        mr_.block.accelBound, " m/s^2 that the pair bound of the neighbours' relative motion"
+        " takes (the caller's bound of drag, gravity and the other fluid forces); switch ",
+        settings_.names.multirate, " off for this case");
 }
 
 void Engine::speedTrouble(std::size_t i) const

@@ -151,3 +151,99 @@ TEST(Clearance, SpheresOfManyReachesAgainstBruteForce)
     // Most queries find a sphere within the range (the test tests the search)
     EXPECT_GT(below, 3*static_cast<long>(n));
 }
+
+namespace {
+
+//- A snapshot of spheres of radius 1e-4 m at centres x with velocities w,
+//  each keeping to its line on its own until own (s after the snapshot)
+SphereSnapshot linesSnapshot
+(
+    const std::vector<Vec3>& x, const std::vector<Vec3>& w, const std::vector<double>& own,
+    double V, double horizon
+)
+{
+    const std::size_t n = x.size();
+    static std::vector<Vec3> p, vel;
+    static std::vector<double> r, o;
+    p = x;
+    vel = w;
+    r.assign(n, 1e-4);
+    o = own;
+    std::vector<std::int64_t> id(n);
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+    SphereLines lines;
+    lines.p = &p;
+    lines.w = &vel;
+    lines.radius = &r;
+    lines.own = &o;
+    lines.speedBound = V;
+    lines.accelBound = 1e-12;
+    lines.horizon = horizon;
+    lines.margin = 0;
+    SphereSnapshot snap;
+    snap.build(x, r, id, n, 1e-3, &lines);
+    return snap;
+}
+
+} // namespace
+
+TEST(Clearance, LineTimesOfAChainAndOfAHeadOnPair)
+{
+    // Three spheres flying together at 20 m/s along x, the first in a
+    // contact (own time 0): the second cannot leave its line before the
+    // first, moving at V = 30 m/s at most from its line, could reach it,
+    // D/(2 V) = 0.8 mm/60 m/s; the third not before the second then could
+    // (1.3 mm more/60 m/s), which comes sooner than the first directly
+    // (2.3 mm/60 m/s). Two spheres 1 mm apart closing at 2 m/s touch when
+    // their lines do, after 0.8 mm/2 m/s.
+    const Vec3 u(20, 0, 0);
+    const SphereSnapshot chain = linesSnapshot
+    (
+        {Vec3(0, 0, 0), Vec3(1e-3, 0, 0), Vec3(2.5e-3, 0, 0)}, {u, u, u}, {0, 1, 1}, 30, 1
+    );
+    // Never later than these, and earlier by no more than what the
+    // acceleration bound (1e-12 m/s^2 over 1 s: 5e-13 m) takes off the gaps
+    const auto near = [](double B, double exact, double tol)
+    {
+        EXPECT_LE(B, exact);
+        EXPECT_GT(B, exact - tol);
+    };
+    EXPECT_EQ(chain.lineTime(0), 0);
+    near(chain.lineTime(1), 0.8e-3/60, 1e-13);
+    near(chain.lineTime(2), 0.8e-3/60 + 1.3e-3/60, 1e-13);
+    const SphereSnapshot pair = linesSnapshot
+    (
+        {Vec3(0, 0, 0), Vec3(1e-3, 0, 0)}, {Vec3(1, 0, 0), Vec3(-1, 0, 0)}, {1, 1}, 30, 1
+    );
+    near(pair.lineTime(0), 0.8e-3/2, 1e-12);
+    near(pair.lineTime(1), 0.8e-3/2, 1e-12);
+}
+
+TEST(Clearance, LevelsInAStreamFromTheLines)
+{
+    // A row of spheres 0.43 mm apart flying together at 20 m/s, none in a
+    // contact: a sphere among them that flies with them may coast for the
+    // whole horizon, where the speed bound alone (V = 30 m/s) allows
+    // 2^k dt V < 0.23 mm; one that drifts sideways at 5 m/s towards a
+    // sphere of a parallel row 0.2 mm away in the gap may coast only until
+    // it would touch: 2^k dt 5 m/s < 0.2 mm, the largest such k.
+    const Vec3 u(20, 0, 0);
+    std::vector<Vec3> x, w;
+    for (int i = 0; i < 40; ++i)
+    {
+        x.push_back(Vec3(4.3e-4*i, 0, 0));
+        x.push_back(Vec3(4.3e-4*i, 4e-4, 0));
+        w.push_back(u);
+        w.push_back(u);
+    }
+    const double dt = 1e-8, horizon = std::ldexp(dt, 12);
+    const SphereSnapshot snap = linesSnapshot(x, w, std::vector<double>(x.size(), horizon), 30, horizon);
+    const int speedAlone = static_cast<int>(std::floor(std::log2(2.3e-4/30/dt)));
+    // With the row (index 40 = sphere 20 of the first row)
+    EXPECT_EQ(snap.clearLevels(x[40], u, 0, 1e-4, 40, 0, dt, 12, 0), 12);
+    // Sideways towards the parallel row: between 40 and 41 of it, 0.2 mm gap
+    const Vec3 side = u + Vec3(0, 5, 0);
+    const int k = snap.clearLevels(x[40], side, 0, 1e-4, 40, 0, dt, 12, 0);
+    EXPECT_EQ(k, static_cast<int>(std::floor(std::log2(2e-4/5/dt))));
+    EXPECT_GT(k, speedAlone);
+}

@@ -34,11 +34,11 @@ using Force = std::function<Vec3(const Engine&, std::size_t i, double h)>;
 //- blocks of nFine multirate steps; force: the external force of particle i
 //  for a step of h (none: zero)
 void runMultirate(Engine& e, long nFine, int blocks, double V, double range, const Force& force = {},
-                  const std::function<void(Engine&)>& afterStep = {})
+                  const std::function<void(Engine&)>& afterStep = {}, double accelBound = 0)
 {
     for (int b = 0; b < blocks; ++b)
     {
-        e.beginMultirate(nFine, {V, range, 0});
+        e.beginMultirate(nFine, {V, range, 0, accelBound});
         for (long s = 0; s < nFine; ++s)
         {
             if (!e.multirateIdle())
@@ -295,14 +295,45 @@ TEST(Multirate, BlocksOfFewLongSteps)
 
 namespace {
 
-void noContactEnteredWithALongStep(long nFine, int blocks)
+//- stream: 200 spheres fly together along a box five times longer (3 m/s
+//  along x, 0.5 m/s apart) under a drag towards that velocity (response
+//  time 10 ms); lines: the pair bound of the neighbours' lines. Returns the
+//  particle-steps.
+long noContactEnteredWithALongStep(long nFine, int blocks, bool lines = false, bool stream = false)
 {
     // Spheres of two sizes in a closed box, fast and in every direction:
     // some 75 wall and pair contacts. At the first fine step a contact
     // exists it overlaps by at most what one fine step of approach makes
     // (its relative speed times dt; Hertz's force cannot have acted yet).
     Engine e;
-    gasInABox(e, 8e-3, 120, 1e-4, 2.5e-4, 5e-4, 0.95, 3, 3);
+    const double tau = 1e-2;
+    const Vec3 U(3, 0, 0);
+    const Vec3 hi = stream ? Vec3(40e-3, 8e-3, 8e-3) : Vec3::Constant(8e-3);
+    if (stream)
+    {
+        const int m = e.addMaterial({"soft", 5e9, 0.23, 2500});
+        e.setPairProperties(m, m, {0.95, 0.2});
+        demtest::addBox(e, m, Vec3::Zero(), hi, 3);
+        RandomInsertion ins;
+        ins.boxMin = Vec3::Constant(5e-4);
+        ins.boxMax = Vec3::Constant(7.5e-3);
+        ins.count = 200;
+        ins.radiusMin = 1e-4;
+        ins.radiusMax = 2.5e-4;
+        ins.material = m;
+        e.insertRandom(ins);
+        std::mt19937 rng(9);
+        std::normal_distribution<double> N(0, 0.5);
+        for (std::size_t i = 0; i < e.size(); ++i) e.setVelocity(i, U + Vec3(N(rng), N(rng), N(rng)));
+    }
+    else
+    {
+        gasInABox(e, 8e-3, 120, 1e-4, 2.5e-4, 5e-4, 0.95, 3, 3);
+    }
+    const Force drag = [&](const Engine& en, std::size_t i, double)
+    {
+        return Vec3((en.mass(i)/tau)*(U - en.velocities()[i]));
+    };
     double vMax = 0;
     for (const Vec3& v : e.velocities()) vMax = std::max(vMax, v.norm());
     const double mass = demtest::sphereMass(2500, 1e-4);
@@ -326,7 +357,7 @@ void noContactEnteredWithALongStep(long nFine, int blocks)
             {
                 for (int side = 0; side < 2; ++side)
                 {
-                    const double gapW = side ? 8e-3 - x[i][d] - r[i] : x[i][d] - r[i];
+                    const double gapW = side ? hi[d] - x[i][d] - r[i] : x[i][d] - r[i];
                     const auto key = std::make_pair(id[i], -1 - (2*d + side));
                     const bool now = gapW < 0;
                     if (now && !touching[key])
@@ -353,13 +384,19 @@ void noContactEnteredWithALongStep(long nFine, int blocks)
             }
         }
     };
-    runMultirate(e, nFine, blocks, 1.3*vMax + 1, 2e-3, {}, check);
-    std::printf("box: %ld contacts entered, deepest first overlap %.3f of one fine step's approach"
-        " (contact %ld); particle-steps %ld of %ld\n", entered, worst, worstCase,
+    const double V = stream ? 3*U.norm() + 1 : 1.3*vMax + 1;
+    // Out of contact the drag's acceleration is at most |U - v|/tau < 2 V/tau
+    // (no force: A that of round-off)
+    const double A = lines ? (stream ? 2*V/tau : 1e-9) : 0;
+    runMultirate(e, nFine, blocks, V, 2e-3, stream ? drag : Force{}, check, A);
+    std::printf("box%s%s: %ld contacts entered, deepest first overlap %.3f of one fine step's approach"
+        " (contact %ld); particle-steps %ld of %ld\n", stream ? ", stream" : "",
+        lines ? ", lines" : "", entered, worst, worstCase,
         e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
-    EXPECT_GT(entered, 50);
+    EXPECT_GT(entered, stream ? 10 : 50);
     EXPECT_LE(worst, 1.0);
     EXPECT_LT(e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
+    return e.multirateParticleSteps();
 }
 
 } // namespace
@@ -374,6 +411,17 @@ TEST(Multirate, NoContactIsEnteredWithALongStepAcrossShortBlocks)
     // The same time in blocks of 32 fine steps: the lists and clearances of
     // one block must not carry over into the next
     noContactEnteredWithALongStep(32, 400);
+}
+
+TEST(Multirate, NoContactIsEnteredWithALongStepByTheLines)
+{
+    // The pair bound of the neighbours' lines (physics 1.7): the same
+    // invariant, in the box of spheres in every direction and in a stream
+    // that meets its rebounds, where the lines save most of the steps
+    noContactEnteredWithALongStep(512, 25, true);
+    const long speedAlone = noContactEnteredWithALongStep(512, 16, false, true);
+    const long lines = noContactEnteredWithALongStep(512, 16, true, true);
+    EXPECT_LT(lines, speedAlone/2);
 }
 
 TEST(Multirate, SavedAndLoadedContinuesExactly)
