@@ -13,7 +13,9 @@
 // block's speed bound and gap the smallest |x - c_j| - r - rho_j over the
 // snapshot taken at t_snap (c_j where particle j's step began, rho_j = its
 // reach + its radius): every particle j stays within rho_j + V (tau - t_snap)
-// of c_j, so no two paths meet. A particle that appears during the block
+// of c_j, so no two paths meet. Where that fails, the neighbours' lines
+// (SphereLines, with a caller's bound of the acceleration out of contact) may
+// allow the step: each neighbour keeps to its line until its time B. A particle that appears during the block
 // does so at a foreign surface (the term 2 r_new + V dt + V H keeps coasting
 // particles clear of it until their steps end) and enters the snapshot.
 #include "dem/EngineInternal.hpp"
@@ -310,8 +312,6 @@ bool Engine::relativeClear(std::size_t i, int level, RelativeBound& rel)
         }
         const double t = static_cast<double>(m.s - m.snapStep)*dt_;
         rel.k = m.snapshot.clearLevels(x_[i], v_[i], rel.accel, r_[i], id_[i], t, dt_, rel.top, 1e-3*r_[i]);
-        ++m.relQueries;
-        if (rel.k > 0) ++m.relPasses;
     }
     return level <= rel.k;
 }

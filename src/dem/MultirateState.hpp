@@ -56,7 +56,6 @@ struct MultirateState
     std::vector<std::array<std::int32_t, 2>> listedFirst;   //!< rebuildFine's particles, first entries
     std::vector<Vec3> centreScratch, lineP, lineW;
     std::vector<double> radiusScratch, plainScratch, ownScratch;
-    long relQueries = 0, relPasses = 0;   //!< relative pair bounds asked, and allowing a longer step
     // Per particle (registered arrays, made at the first block).
     ParticleArray<std::int32_t>* next = nullptr;   //!< fine step its next step starts at (-1: new)
     ParticleArray<std::int32_t>* steps = nullptr;  //!< fine steps of its current step
