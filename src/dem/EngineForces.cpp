@@ -96,7 +96,8 @@ void Engine::pairForces
             bool touching = dx*dx + dy*dy + dz*dz < sumR*sumR;
             // Multirate: a pair with a coasting particle cannot touch (its
             // position is that of its step's end, not of now)
-            if (active) touching = touching && active[i] && active[j];
+            // (no branch on the pair, as for touching)
+            if (active) touching = touching & ((active[i] & active[j]) != 0);
             // Not touching: the contact (if any) has ended, forget its history.
             if ((!touching) & ((e.xi[0] != 0.0f) | (e.xi[1] != 0.0f) | (e.xi[2] != 0.0f)))
                 e.xi[0] = e.xi[1] = e.xi[2] = 0.0f;
