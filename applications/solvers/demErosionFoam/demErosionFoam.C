@@ -33,11 +33,15 @@ Description
 #include "regimeAdvisor.H"
 #include "carrierChecks.H"
 #include "cellFaces.H"
+#include "heapSettings.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
 {
+    // Before the first field: the heap kept (heapSettings.H)
+    heapSettings::keep();
+
     argList::addNote
     (
         "CFD-DEM solver for wall erosion by solid particles in a carrier gas"
