@@ -31,39 +31,53 @@ bool demCloud::useMultirate() const
 
 void demCloud::setForeignSurfaces()
 {
+    // Processor boundaries, where particles arrive from the neighbours, and
+    // the injection patches, where the injection puts each new particle
+    // only where no coasting particle can reach it within its step
+    // (engine_.multirateRoomFor, particleSources::inject)
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-    labelHashSet patches;
+    labelHashSet processors, injection;
     forAll(pbm, patchi)
     {
         if (isA<processorPolyPatch>(pbm[patchi]))
         {
-            patches.insert(patchi);
+            processors.insert(patchi);
         }
     }
     for (const particleInjector& inj : sources_.injectors())
     {
-        if (inj.injectionPatch() >= 0)
+        if (inj.injectionPatch() >= 0 && !processors.found(inj.injectionPatch()))
         {
-            patches.insert(inj.injectionPatch());
+            injection.insert(inj.injectionPatch());
         }
     }
-    std::vector<dem::Vec3> a, b, c;
     const auto vec = [](const point& p) { return dem::Vec3(p.x(), p.y(), p.z()); };
-    for (const label patchi : patches.sortedToc())
+    const auto triangles = [&](const labelHashSet& patches, std::vector<dem::Vec3>& a,
+        std::vector<dem::Vec3>& b, std::vector<dem::Vec3>& c)
     {
-        const polyPatch& pp = pbm[patchi];
-        const pointField& pts = pp.points();
-        for (const face& f : pp)
+        for (const label patchi : patches.sortedToc())
         {
-            for (label k = 1; k + 1 < f.size(); ++k)
+            const polyPatch& pp = pbm[patchi];
+            const pointField& pts = pp.points();
+            for (const face& f : pp)
             {
-                a.push_back(vec(pts[f[0]]));
-                b.push_back(vec(pts[f[k]]));
-                c.push_back(vec(pts[f[k + 1]]));
+                for (label k = 1; k + 1 < f.size(); ++k)
+                {
+                    a.push_back(vec(pts[f[0]]));
+                    b.push_back(vec(pts[f[k]]));
+                    c.push_back(vec(pts[f[k + 1]]));
+                }
             }
         }
-    }
+    };
+    std::vector<dem::Vec3> a, b, c;
+    triangles(processors, a, b, c);
     engine_.setForeignSurfaces(a, b, c);
+    a.clear();
+    b.clear();
+    c.clear();
+    triangles(injection, a, b, c);
+    engine_.setInjectionSurfaces(a, b, c);
 }
 
 

@@ -35,7 +35,8 @@ particleSources::particleSources
     region_(boundBox::invertedBox),
     dMax_(0),
     nRefusedWall_(0),
-    nRefusedParticle_(0)
+    nRefusedParticle_(0),
+    nRefusedPath_(0)
 {
     const dictionary& inj = settings.injection();
     for (const entry& e : inj)
@@ -148,11 +149,17 @@ void particleSources::summary() const
 {
     const label nWall = returnReduce(nRefusedWall_, sumOp<label>());
     const label nParticle = returnReduce(nRefusedParticle_, sumOp<label>());
-    if (nWall + nParticle > 0)
+    const label nPath = returnReduce(nRefusedPath_, sumOp<label>());
+    if (nWall + nParticle + nPath > 0)
     {
-        Info<< "demCloud injection: " << nWall + nParticle
+        Info<< "demCloud injection: " << nWall + nParticle + nPath
             << " places refused and drawn again (touching a wall " << nWall
-            << ", overlapping a particle " << nParticle << ")" << endl;
+            << ", overlapping a particle " << nParticle;
+        if (nPath > 0)
+        {
+            Info<< ", within reach of a coasting particle's step " << nPath;
+        }
+        Info<< ")" << endl;
     }
 }
 
@@ -206,6 +213,9 @@ void particleSources::inject
         const std::size_t n = engine.ownedCount();
         for (std::size_t i = 0; i < n; ++i)
         {
+            // A coasting particle's position is that of its step's end: the
+            // engine keeps new particles out of its way (multirateRoomFor)
+            if (engine.multirateCoasting(i)) continue;
             const point p(x[i].x(), x[i].y(), x[i].z());
             if (region_.contains(p))
             {
@@ -379,6 +389,17 @@ void particleSources::inject
                         return false;
                     }
                 }
+            }
+            // Multirate: out of reach of every coasting particle's step
+            std::int64_t blocking = -1;
+            if (!engine.multirateRoomFor(dem::Vec3(x.x(), x.y(), x.z()), r, &blocking))
+            {
+                std::ostringstream os;
+                os  << "lies where it could reach particle " << blocking
+                    << " before that one's long step ends";
+                current->refused(os.str());
+                ++nRefusedPath_;
+                return false;
             }
             return true;
         };

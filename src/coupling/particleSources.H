@@ -61,6 +61,8 @@ private:
     //- Places refused: touching a wall, overlapping a particle
     label nRefusedWall_;
     label nRefusedParticle_;
+    //- Places refused within reach of a coasting particle's step (multirate)
+    label nRefusedPath_;
 
 public:
 

@@ -97,6 +97,87 @@ std::pair<const std::int32_t*, const std::int32_t*> TriangleClearance::near(cons
     return {tri_.data() + start_[cell], tri_.data() + start_[cell + 1]};
 }
 
+namespace {
+
+//- The first s >= 0 at which |m + w s| falls to R, from |m| > R (infinity if
+//  it never does): the smaller root of |w|^2 s^2 + 2 (m.w) s + |m|^2 - R^2,
+//  in the form that does not cancel
+double entersBall(const Vec3& m, const Vec3& w, double R)
+{
+    const double A = w.squaredNorm(), B = m.dot(w), C = m.squaredNorm() - R*R;
+    if (C <= 0) return 0;
+    if (!(B < 0) || !(A > 0)) return std::numeric_limits<double>::infinity();
+    const double disc = B*B - A*C;
+    if (disc < 0) return std::numeric_limits<double>::infinity();
+    return C/(std::sqrt(disc) - B);
+}
+
+} // namespace
+
+double TriangleClearance::sweepTime(const Vec3& x, const Vec3& v, double R, double tMax) const
+{
+    const double speed = v.norm();
+    if (!(R < cap_)) return 0;
+    if (speed > 0) tMax = std::min(tMax, (cap_ - R)/speed);
+    const auto list = near(x);
+    if (list.first == list.second) return tMax;
+    // The path's box grown by R: a triangle whose box it misses is out of reach.
+    const Vec3 end = x + tMax*v;
+    const Vec3 pLo = x.cwiseMin(end) - Vec3::Constant(R), pHi = x.cwiseMax(end) + Vec3::Constant(R);
+    const double R2 = R*R;
+    constexpr double tol = 1e-9;   // inside a face or an edge: a little more is earlier, never later
+    double t = tMax;
+    for (const std::int32_t* k = list.first; k != list.second; ++k)
+    {
+        const Vec3 &A = a_[*k], &B = b_[*k], &C = c_[*k];
+        const Vec3 lo = A.cwiseMin(B).cwiseMin(C), hi = A.cwiseMax(B).cwiseMax(C);
+        if ((lo - pHi).cwiseMax(pLo - hi).maxCoeff() > 0) continue;
+        if ((x - closestPointOnTriangle(x, A, B, C).point).squaredNorm() < R2) return 0;
+        // The planes at R over the face, on x's side
+        const Vec3 e0 = B - A, e1 = C - A;
+        const Vec3 nRaw = e0.cross(e1);
+        const double nNorm = nRaw.norm();
+        if (nNorm > 0)
+        {
+            const Vec3 n = nRaw/nNorm;
+            const double d0 = n.dot(x - A), dv = n.dot(v);
+            if (std::abs(d0) > R && d0*dv < 0)
+            {
+                const double s = (std::abs(d0) - R)/std::abs(dv);
+                if (s < t)
+                {
+                    // Where it meets the plane, in the triangle's barycentric coordinates
+                    const Vec3 q = x + s*v - A;
+                    const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1);
+                    const double d20 = q.dot(e0), d21 = q.dot(e1);
+                    const double den = d00*d11 - d01*d01;
+                    const double bv = (d11*d20 - d01*d21)/den, bw = (d00*d21 - d01*d20)/den;
+                    if (bv >= -tol && bw >= -tol && bv + bw <= 1 + tol) t = s;
+                }
+            }
+        }
+        // The cylinders about the edges, where the foot is on the edge
+        const Vec3* corner[3] = {&A, &B, &C};
+        for (int j = 0; j < 3; ++j)
+        {
+            const Vec3& P = *corner[j];
+            const Vec3 e = *corner[(j + 1)%3] - P;
+            const double len2 = e.squaredNorm();
+            if (!(len2 > 0)) continue;
+            const Vec3 m = x - P;
+            const Vec3 mPerp = m - (m.dot(e)/len2)*e, wPerp = v - (v.dot(e)/len2)*e;
+            if (!(mPerp.squaredNorm() > R2)) continue;   // the corners' spheres meet it first
+            const double s = entersBall(mPerp, wPerp, R);
+            if (!(s < t)) continue;
+            const double u = (m + s*v).dot(e)/len2;
+            if (u >= -tol && u <= 1 + tol) t = s;
+        }
+        // The spheres about the corners
+        for (int j = 0; j < 3; ++j) t = std::min(t, entersBall(x - *corner[j], v, R));
+    }
+    return std::max(0.0, t);
+}
+
 // ============================================================ SphereSnapshot
 
 void SphereSnapshot::build
@@ -250,6 +331,17 @@ void SphereSnapshot::visit(const Vec3& x, double r, const L& limit, const F& f) 
             }
         }
     }
+}
+
+double SphereSnapshot::gapToAdded(const Vec3& x, double r, std::int64_t id, std::size_t first, double range) const
+{
+    double g = range;
+    for (std::size_t k = first; k < extra_.size(); ++k)
+    {
+        const Entry& e = extra_[k];
+        if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
+    }
+    return g;
 }
 
 double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double range) const

@@ -35,6 +35,16 @@ public:
     //  among them), as [first, last) into the triangle indices; empty
     //  outside the grid.
     std::pair<const std::int32_t*, const std::int32_t*> near(const Vec3& x) const;
+    //- How long the point x + v s may move on (s from 0) and keep at least R
+    //  from every triangle: the first s at which it comes within R (never
+    //  later, earlier by round-off), 0 if it is within R now, and at most
+    //  tMax. tMax is cut to (cap - R)/|v|, where the path's R-neighbourhood
+    //  leaves the cap of x, within which x's cell lists every triangle.
+    //  The R-neighbourhood of a triangle is bounded by the two planes at R
+    //  from it over the triangle, the cylinders of radius R about its edges
+    //  and the spheres about its corners: the first time is the earliest
+    //  entry through any of them.
+    double sweepTime(const Vec3& x, const Vec3& v, double R, double tMax) const;
 
 private:
     std::vector<Vec3> a_, b_, c_;
@@ -85,6 +95,11 @@ public:
     );
     //- One more sphere (kept in a list that every query searches; no line).
     void add(const Vec3& centre, double radius, std::int64_t id);
+    //- Spheres added since the build (add)
+    std::size_t added() const { return extra_.size(); }
+    //- min(range, the gap from sphere (x, r) to the spheres added from the
+    //  first-th on), excluding id
+    double gapToAdded(const Vec3& x, double r, std::int64_t id, std::size_t first, double range) const;
     //- The smallest gap |x - c| - r - radius over the spheres other than id,
     //  or range if none is smaller than range.
     double gap(const Vec3& x, double r, std::int64_t id, double range) const;

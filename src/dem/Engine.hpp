@@ -348,10 +348,10 @@ public:
     // lower bounds of its distance to the walls (exact up to range), to the
     // other particles (a snapshot of them, every particle moving at most at
     // MultirateBlock::speedBound) and to the foreign surfaces, where
-    // particles may appear during the block (injection patches, processor
-    // boundaries). Walls must be fixed. Particles inserted during a block
-    // must appear at a foreign surface; they are due at once. The caller
-    // drives each fine step:
+    // particles may appear during the block (processor boundaries). Walls
+    // must be fixed. Particles inserted during a block must appear at a
+    // foreign surface or at an injection surface where multirateRoomFor
+    // allows them; they are due at once. The caller drives each fine step:
     //
     //   eng.beginMultirate(nFine, block);
     //   for (long s = 0; s < nFine; ++s)
@@ -369,6 +369,21 @@ public:
 
     //- The surfaces where particles may appear during a block (triangles).
     void setForeignSurfaces(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<Vec3>& c);
+    //- The surfaces where particles are injected during a block
+    //  (triangles), each where multirateRoomFor allows it: no coasting
+    //  step keeps clear of them, and the neighbours' lines count them as
+    //  they count the foreign surfaces.
+    void setInjectionSurfaces(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<Vec3>& c);
+    //- During a block: whether a particle of radius r inserted at x now
+    //  keeps clear of every coasting particle until that one's step ends,
+    //  moving at the block's speed bound (the ball of its step's reach, the
+    //  margin, V times what is left of the step); if not, the id of one it
+    //  may reach. Always true out of a block and without particle
+    //  collisions.
+    bool multirateRoomFor(const Vec3& x, double r, std::int64_t* blocking = nullptr) const;
+    //- Particle i is in the middle of a long step (its position is that of
+    //  the step's end).
+    bool multirateCoasting(std::size_t i) const { return mr_.active && (*mr_.next)[i] > mr_.s; }
     void beginMultirate(long nFine, const MultirateBlock& block);
     //- No particle is due at this fine step: multirateStep() advances the time only.
     bool multirateIdle() const;
@@ -626,15 +641,20 @@ private:
     // Multirate stepping (EngineMultirate.cpp, MultirateState.hpp).
     using Multirate = MultirateState;
     Multirate mr_;
-    //- The pair bound of the neighbours' lines for one choice of a step:
-    //  the largest level it allows (-1: not asked yet), up to top
+    //- What one choice of a particle's step found beyond the bounds by
+    //  distance: the largest level its neighbours' lines allow (k, -1 not
+    //  yet asked), and how long its own path keeps clear of the walls
+    //  (wallTime, < 0 not yet asked), both for steps up to 2^top fine steps
+    //  under the acceleration accel
     struct RelativeBound
     {
         int k, top;
         double accel;
+        double wallTime = -1;
     };
     bool clearOf(std::size_t i, double reach, double H, int level, RelativeBound& rel);
     bool relativeClear(std::size_t i, int level, RelativeBound& rel);
+    bool sweptClear(std::size_t i, double H, RelativeBound& rel);
     SphereLines snapshotLines();
     //- Clearance k (0 walls, 1 foreign surfaces, 2 particles) of particle i afresh
     void queryClearance(std::size_t i, int k);

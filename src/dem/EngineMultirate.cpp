@@ -6,7 +6,9 @@
 // The invariant: no contact is entered with a long step. A particle coasts
 // for H = 2^k dt only if, with reach = |v| H + |a| H^2/2 (a bound of how far a
 // step under a constant acceleration a goes),
-//   walls:            distance - r - path >= reach + margin
+//   walls:            distance - r - path >= reach + margin, or the line
+//                     x + v s keeps r + margin + |a| H^2/2 from every wall
+//                     triangle until H (TriangleClearance::sweepTime)
 //   foreign surfaces: distance - r - path >= reach + margin + 2 r_new + V dt + V H
 //   other particles:  gap - path          >= reach + margin + V (t + H - t_snap)
 // where path is how far it moved since the distances were found, V the
@@ -17,7 +19,9 @@
 // (SphereLines, with a caller's bound of the acceleration out of contact) may
 // allow the step: each neighbour keeps to its line until its time B. A particle that appears during the block
 // does so at a foreign surface (the term 2 r_new + V dt + V H keeps coasting
-// particles clear of it until their steps end) and enters the snapshot.
+// particles clear of it until their steps end) or at an injection surface
+// where multirateRoomFor allows it (out of reach of every coasting step), and
+// enters the snapshot; a pair gap found before it came is checked against it.
 #include "dem/EngineInternal.hpp"
 
 #include <algorithm>
@@ -51,6 +55,44 @@ void Engine::setForeignSurfaces
     mr_.foreignBuilt = false;
 }
 
+void Engine::setInjectionSurfaces
+(
+    const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<Vec3>& c
+)
+{
+    if (a.size() != b.size() || a.size() != c.size())
+        fail("setInjectionSurfaces: ", a.size(), ", ", b.size(), " and ", c.size(),
+            " vertices given (one a, b and c per triangle)");
+    if (mr_.active) fail("setInjectionSurfaces: not during a multirate block");
+    mr_.injectionA = a;
+    mr_.injectionB = b;
+    mr_.injectionC = c;
+    mr_.foreignBuilt = false;
+}
+
+bool Engine::multirateRoomFor(const Vec3& x, double r, std::int64_t* blocking) const
+{
+    const Multirate& m = mr_;
+    if (!m.active || !settings_.particleCollisions) return true;
+    const double V = m.block.speedBound;
+    for (std::size_t i = 0; i < nOwned_; ++i)
+    {
+        const long next = (*m.next)[i];
+        if (next <= m.s) continue;
+        // Coasting until fine step next, within its reach of where its step
+        // began: the new particle, at most V fast, must not reach that ball
+        // before then (it would touch a particle whose pairs do not count)
+        const double remaining = static_cast<double>(next - m.s)*dt_;
+        const double need = r + r_[i] + (*m.claim)[i] + V*remaining + 1e-3*std::min(r, r_[i]);
+        if (((*m.claimCentre)[i] - x).squaredNorm() < need*need)
+        {
+            if (blocking) *blocking = id_[i];
+            return false;
+        }
+    }
+    return true;
+}
+
 void Engine::beginMultirate(long nFine, const MultirateBlock& block)
 {
     Multirate& m = mr_;
@@ -77,6 +119,7 @@ void Engine::beginMultirate(long nFine, const MultirateBlock& block)
         m.next = &addParticleArray<std::int32_t>("dem:multirate:next", -1);
         m.steps = &addParticleArray<std::int32_t>("dem:multirate:steps", 1);
         m.epoch = &addParticleArray<std::int32_t>("dem:multirate:epoch", -1);
+        m.addedAt = &addParticleArray<std::int32_t>("dem:multirate:addedAt", 0);
         m.path = &addParticleArray<double>("dem:multirate:path", 0.0);
         m.clear = &addParticleArray<std::array<double, 3>>("dem:multirate:clearance", {{-1.0, -1.0, -1.0}});
         m.pathAt = &addParticleArray<std::array<double, 3>>("dem:multirate:pathAtClearance", {{-1.0, -1.0, -1.0}});
@@ -95,6 +138,7 @@ void Engine::beginMultirate(long nFine, const MultirateBlock& block)
     if (!m.foreignBuilt)
     {
         m.foreign.build(m.foreignA, m.foreignB, m.foreignC, block.range);
+        m.injection.build(m.injectionA, m.injectionB, m.injectionC, block.range);
         m.foreignBuilt = true;
     }
     m.block = block;
@@ -211,9 +255,11 @@ SphereLines Engine::snapshotLines()
                 const double d = m.walls.distance(p) - r_[i] - margin - eMax;
                 own = std::min(own, d > 0 ? d/std::max(speed, 1e-300) : 0.0);
             }
-            if (!m.foreign.empty())
+            // Where particles appear (either kind of surface)
+            for (const TriangleClearance* surface : {&m.foreign, &m.injection})
             {
-                const double d = m.foreign.distance(p) - r_[i] - 2*m.block.newcomerRadius - V*dt_ - margin - eMax;
+                if (surface->empty()) continue;
+                const double d = surface->distance(p) - r_[i] - 2*m.block.newcomerRadius - V*dt_ - margin - eMax;
                 own = std::min(own, d > 0 ? d/(speed + V) : 0.0);
             }
         }
@@ -245,6 +291,7 @@ void Engine::queryClearance(std::size_t i, int k)
     {
         d = m.snapshot.gap(x_[i], r, id_[i], m.block.range);
         (*m.epoch)[i] = m.snapEpoch;
+        (*m.addedAt)[i] = static_cast<std::int32_t>(m.snapshot.added());
     }
     (*m.clear)[i][k] = d;
     (*m.pathAt)[i][k] = (*m.path)[i];
@@ -271,7 +318,15 @@ bool Engine::clearOf(std::size_t i, double reach, double H, int level, RelativeB
     for (int k = 0; k < kinds; ++k)
     {
         const bool stale = k == 2 && (*m.epoch)[i] != m.snapEpoch;
-        if (!stale && (*m.clear)[i][k] - (path - (*m.pathAt)[i][k]) >= need[k]) continue;
+        double cached = (*m.clear)[i][k] - (path - (*m.pathAt)[i][k]);
+        if (k == 2 && !stale && cached >= need[k] && m.snapshot.added() > static_cast<std::size_t>((*m.addedAt)[i]))
+        {
+            // Particles that appeared since the gap was found (injected
+            // where no coasting step could reach them, but they move on)
+            cached = std::min(cached, m.snapshot.gapToAdded(x_[i], r_[i], id_[i],
+                static_cast<std::size_t>((*m.addedAt)[i]), m.block.range));
+        }
+        if (!stale && cached >= need[k]) continue;
         // A distance found afresh would exceed the last one by at most the
         // path since (it is a distance from a point, to fixed triangles or to
         // the same snapshot): if that cannot reach the need, the step fails
@@ -280,6 +335,7 @@ bool Engine::clearOf(std::size_t i, double reach, double H, int level, RelativeB
         const bool found = (*m.pathAt)[i][k] >= 0;
         if (!stale && found && (*m.clear)[i][k] + (path - (*m.pathAt)[i][k]) + slack < need[k])
         {
+            if (k == 0 && sweptClear(i, H, rel)) continue;
             if (k == 2 && relativeClear(i, level, rel)) continue;
             if (k == 2 && m.s > m.snapStep) m.snapWanted = true;
             return false;
@@ -287,6 +343,7 @@ bool Engine::clearOf(std::size_t i, double reach, double H, int level, RelativeB
         queryClearance(i, k);
         if ((*m.clear)[i][k] < need[k])
         {
+            if (k == 0 && sweptClear(i, H, rel)) continue;
             if (k == 2 && relativeClear(i, level, rel)) continue;
             // The neighbours' snapshot has aged (V (t - t_snap) of the bound):
             // a fresh one may allow the step (multiratePlan renews it)
@@ -314,6 +371,23 @@ bool Engine::relativeClear(std::size_t i, int level, RelativeBound& rel)
         rel.k = m.snapshot.clearLevels(x_[i], v_[i], rel.accel, r_[i], id_[i], t, dt_, rel.top, 1e-3*r_[i]);
     }
     return level <= rel.k;
+}
+
+bool Engine::sweptClear(std::size_t i, double H, RelativeBound& rel)
+{
+    // The distance alone takes the particle's whole speed towards the
+    // nearest wall; along a wall (sliding, grazing, leaving it at a shallow
+    // angle) its own path comes much less near: a step is clear if the
+    // straight path x + v s keeps r + margin + |a| H^2/2 from every wall
+    // triangle until H (the parabola of the step stays within |a| H^2/2 of
+    // it), found once per choice for the longest step asked
+    if (rel.wallTime < 0)
+    {
+        const double Htop = std::ldexp(dt_, rel.top);
+        const double R = r_[i]*(1 + 1e-3 + 1e-9) + 0.5*rel.accel*Htop*Htop;
+        rel.wallTime = mr_.walls.sweepTime(x_[i], v_[i], R, Htop);
+    }
+    return H <= rel.wallTime;
 }
 
 int Engine::chooseSteps(std::size_t i, int kMax, double accel)
@@ -415,7 +489,9 @@ const std::vector<std::int32_t>& Engine::multirateCheck()
         int level = 0;
         while ((1 << level) < n) ++level;
         RelativeBound rel{-1, level, accel};
-        if (reach <= (*m.maxDist)[i] && clearOf(i, reach, H, level, rel)) continue;
+        // The caller's limits, set with this step's force (at a block's
+        // first step the plan had none), and the clearances with its force
+        if (reach <= (*m.maxDist)[i] && H <= (*m.maxTime)[i] && clearOf(i, reach, H, level, rel)) continue;
         int k = 0;
         while ((1 << (k + 1)) < n) ++k;     // one level down, and below if needed
         (*m.steps)[i] = k > 0 ? chooseSteps(i, k, accel) : 1;

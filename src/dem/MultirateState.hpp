@@ -21,7 +21,7 @@ struct MultirateBlock
     //  long step may use. Larger: longer steps, costlier queries.
     double range = 0;
     //- The largest radius of the particles that may appear during the block
-    //  [m] at the foreign surfaces (setForeignSurfaces).
+    //  [m] at the foreign and injection surfaces (setForeignSurfaces).
     double newcomerRadius = 0;
     //- No particle out of contact accelerates faster than this during the
     //  block [m/s^2] (checked at every step of every particle; a faster one
@@ -47,8 +47,8 @@ struct MultirateState
     long particleSteps = 0;
     MultirateBlock block;
     double builtCap = 0;
-    TriangleClearance walls, foreign;
-    std::vector<Vec3> foreignA, foreignB, foreignC;
+    TriangleClearance walls, foreign, injection;
+    std::vector<Vec3> foreignA, foreignB, foreignC, injectionA, injectionB, injectionC;
     bool foreignBuilt = false;
     SphereSnapshot snapshot;
     std::vector<std::int32_t> due, again;
@@ -60,6 +60,7 @@ struct MultirateState
     ParticleArray<std::int32_t>* next = nullptr;   //!< fine step its next step starts at (-1: new)
     ParticleArray<std::int32_t>* steps = nullptr;  //!< fine steps of its current step
     ParticleArray<std::int32_t>* epoch = nullptr;  //!< snapshot of its cached pair gap
+    ParticleArray<std::int32_t>* addedAt = nullptr;  //!< spheres added to that snapshot when it was found
     ParticleArray<double>* path = nullptr;         //!< distance moved in the block (bound)
     //- Clearances (centre distance - radius) and the path when found
     ParticleArray<std::array<double, 3>>* clear = nullptr;

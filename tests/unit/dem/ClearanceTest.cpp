@@ -7,6 +7,8 @@
 //   coordinates (8 ulps of the largest, 1.8e-16 m here; required below 1e-15 m).
 //   Triangles of a bent pipe's wall (the elbow's), some degenerate, with
 //   points inside, near and outside the wall.
+// - TriangleClearance::sweepTime(x, v, R) is the first time the line x + v s
+//   comes within R of a triangle (SweepAgainstBruteForce).
 // - SphereSnapshot::gap is the smallest gap to the other spheres, or the
 //   range, to the same 1e-15 m.
 #include "dem/Clearance.hpp"
@@ -70,6 +72,118 @@ TEST(Clearance, TrianglesAgainstBruteForce)
         " distance %.3g m\n", near, worstBelow);
     EXPECT_LT(worstBelow, 1e-15);
     EXPECT_GT(near, 100000);
+}
+
+TEST(Clearance, SweepAgainstBruteForce)
+{
+    // TriangleClearance::sweepTime: how long a point may move along a line
+    // and keep R from the walls. Against the distance along the line, on the
+    // quarter torus above: never later than the first sample within R (a
+    // step allowed by it would enter a contact), and at that time the point
+    // is within R + 1e-12 m of a triangle (it is the first contact, not an
+    // early bound). Starting points within 1.5 mm of the wall, directions of
+    // every kind (towards the wall, away, along it within a degree), R of 50
+    // to 300 um
+    const double rp = 0.025, rb = 0.075, pi = std::acos(-1.0);
+    const int nTheta = 24, nPhi = 16;
+    std::vector<Vec3> a, b, c;
+    const auto at = [&](int i, int j)
+    {
+        const double th = 0.5*pi*i/nTheta, ph = 2*pi*j/nPhi;
+        const double rr = rb + rp*std::cos(ph);
+        return Vec3(rr*std::cos(th), rr*std::sin(th), rp*std::sin(ph));
+    };
+    for (int i = 0; i < nTheta; ++i)
+    {
+        for (int j = 0; j < nPhi; ++j)
+        {
+            a.push_back(at(i, j)); b.push_back(at(i + 1, j)); c.push_back(at(i + 1, j + 1));
+            a.push_back(at(i, j)); b.push_back(at(i + 1, j + 1)); c.push_back(at(i, j + 1));
+        }
+    }
+    const double cap = 4e-3;
+    TriangleClearance cl;
+    cl.build(a, b, c, cap);
+    // The distance by brute force over the triangles whose boxes come
+    // within reach of the line's start (every other is farther than the cap)
+    std::vector<std::size_t> reachable;
+    const auto exact = [&](const Vec3& x)
+    {
+        double d = 1e300;
+        for (const std::size_t k : reachable)
+        {
+            d = std::min(d, (x - closestPointOnTriangle(x, a[k], b[k], c[k]).point).norm());
+        }
+        return d;
+    };
+    const auto within = [&](const Vec3& x, double reach)
+    {
+        reachable.clear();
+        for (std::size_t k = 0; k < a.size(); ++k)
+        {
+            const Vec3 lo = a[k].cwiseMin(b[k]).cwiseMin(c[k]), hi = a[k].cwiseMax(b[k]).cwiseMax(c[k]);
+            if ((lo - x).cwiseMax(x - hi).cwiseMax(0.0).norm() <= reach) reachable.push_back(k);
+        }
+    };
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    int touched = 0, along = 0, none = 0, inside = 0;
+    double worstOver = 0;
+    for (int n = 0; n < 3000; ++n)
+    {
+        const double th = 0.5*pi*(0.1 + 0.8*u(rng)), ph = 2*pi*u(rng), s = rp + 3e-3*(u(rng) - 0.5);
+        const double rr = rb + s*std::cos(ph);
+        const Vec3 x(rr*std::cos(th), rr*std::sin(th), s*std::sin(ph));
+        const double R = 5e-5 + 2.5e-4*u(rng);
+        // The wall's normal there, and a tangent
+        const Vec3 centre(rb*std::cos(th), rb*std::sin(th), 0);
+        const Vec3 nrm = (x - centre).normalized();
+        const Vec3 tng = nrm.cross(Vec3(-std::sin(th), std::cos(th), 0)).normalized();
+        Vec3 dir;
+        const int kind = n % 3;
+        if (kind == 0) dir = Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+        else if (kind == 1) dir = (tng + 0.017*(2*u(rng) - 1)*nrm).normalized();
+        else dir = (std::cos(2*pi*u(rng))*tng + std::sin(2*pi*u(rng))*tng.cross(nrm) + 0.02*(2*u(rng) - 1)*nrm).normalized();
+        along += kind != 0;
+        const Vec3 v = (1 + 29*u(rng))*dir;
+        const double tMax = 1e-3;
+        const double t = cl.sweepTime(x, v, R, tMax);
+        within(x, 2*cap);
+        ASSERT_GE(t, 0);
+        ASSERT_LE(t, tMax);
+        if (t == 0)
+        {
+            // Only where it is within R already
+            ASSERT_LT(exact(x), R + 1e-12) << "n = " << n;
+            ++inside;
+            continue;
+        }
+        // No sample of the line before t (and t itself) within R
+        const int samples = 2000;
+        for (int q = 0; q <= samples; ++q)
+        {
+            const double sq = t*q/samples;
+            ASSERT_GE(exact(x + sq*v), R - 1e-15) << "at s = " << sq << " of " << t << ", n = " << n;
+        }
+        // Where it stops short of tMax it touches
+        const double tCut = std::min(tMax, (cap - R)/v.norm());
+        if (t < tCut*(1 - 1e-12))
+        {
+            const double over = exact(x + t*v) - R;
+            worstOver = std::max(worstOver, over);
+            ASSERT_LE(over, 1e-12) << "n = " << n << ": stopped at " << t << " s, " << over << " m short of contact";
+            ++touched;
+        }
+        else
+        {
+            ++none;
+        }
+    }
+    std::printf("sweep: %d lines stopped at a contact, %d clear to the end, %d within R at the start (%d"
+        " along the wall); the stop at most %.3g m beyond R\n", touched, none, inside, along, worstOver);
+    EXPECT_GT(touched, 500);
+    EXPECT_GT(none, 500);
+    EXPECT_GT(inside, 100);
 }
 
 TEST(Clearance, SpheresAgainstBruteForce)

@@ -175,6 +175,38 @@ TEST(Multirate, ObliqueImpactMatchesGlobalStep)
     EXPECT_LT(a.e.multirateParticleSteps(), b.e.stepCount()/4);
 }
 
+TEST(Multirate, GrazingImpactMatchesGlobalStep)
+{
+    // At 1 degree to the plane: the distance to the wall alone would allow
+    // steps of it over the whole speed, some 57 times the speed towards it,
+    // on the way in and out; the path swept along the wall allows the steps
+    // it really takes. The contact and the rebound as in the global step
+    const double R = 1.5e-4;
+    const double angle = std::acos(-1.0)/180;
+    const Vec3 v0(20*std::cos(angle), 0, -20*std::sin(angle));
+    const Vec3 x0(-0.03, 0, R + 2e-5);
+    Scene a, b;
+    makeBounce(a, x0, v0, R, 0.9, 0.4);
+    makeBounce(b, x0, v0, R, 0.9, 0.4);
+    const long nFine = 4096;
+    const int blocks = static_cast<int>(std::ceil(1.2e-4/(nFine*a.dt)));
+    runMultirate(a.e, nFine, blocks, 30.0, 2e-3);
+    runGlobal(b.e, nFine*blocks);
+    const Vec3 va = a.e.velocities()[0], vb = b.e.velocities()[0];
+    const Vec3 wa = a.e.angularVelocities()[0], wb = b.e.angularVelocities()[0];
+    std::printf("grazing: multirate v (%.12g %.12g %.12g) w_y %.12g, global v (%.12g %.12g %.12g)"
+        " w_y %.12g; particle-steps %ld of %ld\n", va.x(), va.y(), va.z(), wa.y(), vb.x(), vb.y(), vb.z(),
+        wb.y(), a.e.multirateParticleSteps(), b.e.stepCount());
+    EXPECT_GT(vb.z(), 0) << "the sphere has bounced";
+    EXPECT_GT(b.e.positions()[0].z(), R + 1e-5) << "and left the plane";
+    EXPECT_LT(relDiff(va, vb), 1e-9);
+    EXPECT_LT(relDiff(wa, wb), 1e-9);
+    EXPECT_LT(relDiff(a.e.positions()[0], b.e.positions()[0]), 1e-9);
+    // The contact's fine steps and a few dozen more (by the distance alone:
+    // some 57 times as many steps at every length below the wall distance)
+    EXPECT_LT(a.e.multirateParticleSteps(), 250);
+}
+
 TEST(Multirate, PairCollisionInFlightMatchesGlobalStep)
 {
     auto make = [](Engine& e, double& dt)
@@ -297,9 +329,12 @@ namespace {
 
 //- stream: 200 spheres fly together along a box five times longer (3 m/s
 //  along x, 0.5 m/s apart) under a drag towards that velocity (response
-//  time 10 ms); lines: the pair bound of the neighbours' lines. Returns the
+//  time 10 ms); lines: the pair bound of the neighbours' lines; inject: new
+//  spheres put into the stream during the blocks, at random places of the
+//  plane x = 1 mm where multirateRoomFor allows them. Returns the
 //  particle-steps.
-long noContactEnteredWithALongStep(long nFine, int blocks, bool lines = false, bool stream = false)
+long noContactEnteredWithALongStep(long nFine, int blocks, bool lines = false, bool stream = false,
+                                   bool inject = false)
 {
     // Spheres of two sizes in a closed box, fast and in every direction:
     // some 75 wall and pair contacts. At the first fine step a contact
@@ -384,15 +419,51 @@ long noContactEnteredWithALongStep(long nFine, int blocks, bool lines = false, b
             }
         }
     };
+    // Injection: a try every 16 fine steps, the place refused where a sphere
+    // is (a fine one's position is its own) or a coasting step may reach
+    const double xInj = 1e-3, rInj = 1.2e-4;
+    std::mt19937 rngInj(17);
+    std::uniform_real_distribution<double> uInj(rInj, hi.y() - rInj);
+    long tries = 0, injected = 0, refusedPath = 0;
+    if (inject)
+    {
+        const std::vector<Vec3> a{{xInj, 0, 0}, {xInj, hi.y(), 0}}, b{{xInj, hi.y(), 0}, {xInj, hi.y(), hi.z()}},
+            c{{xInj, hi.y(), hi.z()}, {xInj, 0, hi.z()}};
+        e.setInjectionSurfaces(a, b, c);
+    }
+    const auto injectOne = [&](Engine& en)
+    {
+        if (!en.multirateActive() || ++tries % 16 != 0) return;
+        const Vec3 x(xInj, uInj(rngInj), uInj(rngInj));
+        for (std::size_t j = 0; j < en.ownedCount(); ++j)
+        {
+            if (en.multirateCoasting(j)) continue;
+            if ((en.positions()[j] - x).norm() < rInj + en.radii()[j]) return;
+        }
+        if (!en.multirateRoomFor(x, rInj)) { ++refusedPath; return; }
+        en.insertParticle(x, rInj, 0, U);
+        ++injected;
+    };
+    const auto afterStep = [&](Engine& en)
+    {
+        check(en);
+        if (inject) injectOne(en);
+    };
     const double V = stream ? 3*U.norm() + 1 : 1.3*vMax + 1;
     // Out of contact the drag's acceleration is at most |U - v|/tau < 2 V/tau
     // (no force: A that of round-off)
     const double A = lines ? (stream ? 2*V/tau : 1e-9) : 0;
-    runMultirate(e, nFine, blocks, V, 2e-3, stream ? drag : Force{}, check, A);
-    std::printf("box%s%s: %ld contacts entered, deepest first overlap %.3f of one fine step's approach"
+    runMultirate(e, nFine, blocks, V, 2e-3, stream ? drag : Force{}, afterStep, A);
+    std::printf("box%s%s%s: %ld contacts entered, deepest first overlap %.3f of one fine step's approach"
         " (contact %ld); particle-steps %ld of %ld\n", stream ? ", stream" : "",
-        lines ? ", lines" : "", entered, worst, worstCase,
+        lines ? ", lines" : "", inject ? ", injected" : "", entered, worst, worstCase,
         e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
+    if (inject)
+    {
+        std::printf("injection: %ld spheres put in, %ld places refused within reach of a coasting step\n",
+            injected, refusedPath);
+        EXPECT_GT(injected, 50);
+    }
     EXPECT_GT(entered, stream ? 10 : 50);
     EXPECT_LE(worst, 1.0);
     EXPECT_LT(e.multirateParticleSteps(), static_cast<long>(e.size())*e.stepCount());
@@ -422,6 +493,81 @@ TEST(Multirate, NoContactIsEnteredWithALongStepByTheLines)
     const long speedAlone = noContactEnteredWithALongStep(512, 16, false, true);
     const long lines = noContactEnteredWithALongStep(512, 16, true, true);
     EXPECT_LT(lines, speedAlone/2);
+}
+
+TEST(Multirate, NoContactIsEnteredWithALongStepByANewcomer)
+{
+    // Spheres injected into the stream during the blocks (physics 1.7): put
+    // only where no coasting step can reach them before it ends, and seen by
+    // every particle whose pair gap was found before they came
+    noContactEnteredWithALongStep(512, 16, false, true, true);
+    noContactEnteredWithALongStep(512, 16, true, true, true);
+}
+
+TEST(Multirate, NewcomerCollisionMatchesGlobalStep)
+{
+    // A sphere coasting in steps of 256 fine steps (its caller's limit),
+    // its pair gap found at the block's start; at a step it is due, a new
+    // sphere appears 1.5 um ahead of it. Its gap found before must not let it
+    // coast on (a step of 2.56 um): it takes the fine step into the collision, which then
+    // matches the global step's (1e-9)
+    const auto make = [](Engine& e)
+    {
+        const int m = e.addMaterial({"glass", 6e10, 0.23, 2500});
+        e.setPairProperties(m, m, {0.9, 0.3});
+        e.insertParticle(Vec3::Zero(), 1e-4, m, Vec3(1, 0, 0));
+        e.setTimeStep(1e-8);
+    };
+    const long nFine = 4096, at = 1024;
+    const Vec3 xNew(2.005e-4 + 1.024e-5, 2e-5, 0);   // 1.5 um ahead of the sphere at step 1024
+    Engine a, b;
+    make(a);
+    make(b);
+    long inserted = 0;
+    for (int blk = 0; blk < 2; ++blk)
+    {
+        a.beginMultirate(nFine, {2.0, 2e-3, 0, 0});
+        for (long s = 0; s < nFine; ++s)
+        {
+            if (!a.multirateIdle())
+            {
+                for (auto* due = &a.multiratePlan(); !due->empty(); due = &a.multirateCheck())
+                {
+                    for (const std::int32_t i : *due)
+                    {
+                        a.externalForces()[i] = Vec3::Zero();
+                        a.setMultirateLimits(static_cast<std::size_t>(i), 1.0, 256.5e-8);
+                    }
+                }
+            }
+            a.multirateStep();
+            if (a.stepCount() == at)
+            {
+                ASSERT_FALSE(a.multirateCoasting(0)) << "the sphere is due now";
+                ASSERT_TRUE(a.multirateRoomFor(xNew, 1e-4));
+                a.insertParticle(xNew, 1e-4, 0, Vec3::Zero());
+                ++inserted;
+            }
+        }
+        a.endMultirate();
+    }
+    for (long s = 0; s < 2*nFine; ++s)
+    {
+        b.step();
+        if (b.stepCount() == at) b.insertParticle(xNew, 1e-4, 0, Vec3::Zero());
+    }
+    ASSERT_EQ(inserted, 1);
+    double worst = 0;
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        worst = std::max({worst, relDiff(a.velocities()[i], b.velocities()[i]),
+                          relDiff(a.positions()[i], b.positions()[i])});
+    }
+    std::printf("newcomer: v0 after (%.9g %.9g), global (%.9g %.9g); largest relative difference %.2e;"
+        " particle-steps %ld of %ld\n", a.velocities()[0].x(), a.velocities()[0].y(), b.velocities()[0].x(),
+        b.velocities()[0].y(), worst, a.multirateParticleSteps(), b.stepCount() + (b.stepCount() - at));
+    EXPECT_LT(b.velocities()[0].x(), 0.9) << "the spheres have collided";
+    EXPECT_LT(worst, 1e-9);
 }
 
 TEST(Multirate, SavedAndLoadedContinuesExactly)
