@@ -12,6 +12,7 @@ add_library(demEngine STATIC
   PairBlock.cpp
   Integrate.cpp
   EngineMultirate.cpp
+  EngineMultirateClearance.cpp
   Clearance.cpp
   Restart.cpp
 )

@@ -1,4 +1,4 @@
-// Lower bounds of distances for multirate stepping (physics 1.8): how far a
+// Lower bounds of distances for multirate stepping (physics 1.7): how far a
 // point is from a fixed set of triangles, and how far a sphere is from the
 // other spheres of a snapshot. Both answer "at least this far", never more
 // than the truth, so that a step chosen from them cannot enter a contact.

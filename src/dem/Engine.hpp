@@ -338,7 +338,7 @@ public:
     // ----------------------------------------------- multirate stepping --
     //
     // A block of nFine steps of timeStep() in which each particle takes the
-    // step its situation needs (physics 1.8). A particle that cannot touch a
+    // step its situation needs (physics 1.7). A particle that cannot touch a
     // wall or another particle within 2^k fine steps (k >= 1, its steps
     // aligned to multiples of 2^k) advances by them at once under its
     // external force and gravity, a velocity-Verlet step of that length: it

@@ -22,13 +22,14 @@
 
 using namespace dem;
 
-TEST(Clearance, TrianglesAgainstBruteForce)
+namespace {
+
+const double rp = 0.025, rb = 0.075, pi = std::acos(-1.0);
+
+//- A quarter torus (pipe radius rp, bend radius rb) in quads of two triangles
+void quarterTorus(std::vector<Vec3>& a, std::vector<Vec3>& b, std::vector<Vec3>& c)
 {
-    // A quarter torus (pipe radius 0.025 m, bend radius 0.075 m) in quads of
-    // two triangles, and a few degenerate ones (a point, a line)
-    const double rp = 0.025, rb = 0.075, pi = std::acos(-1.0);
     const int nTheta = 24, nPhi = 16;
-    std::vector<Vec3> a, b, c;
     const auto at = [&](int i, int j)
     {
         const double th = 0.5*pi*i/nTheta, ph = 2*pi*j/nPhi;
@@ -43,8 +44,21 @@ TEST(Clearance, TrianglesAgainstBruteForce)
             a.push_back(at(i, j)); b.push_back(at(i + 1, j + 1)); c.push_back(at(i, j + 1));
         }
     }
-    a.push_back(at(3, 3)); b.push_back(at(3, 3)); c.push_back(at(3, 3));
-    a.push_back(at(5, 1)); b.push_back(at(6, 1)); c.push_back(at(7, 1));
+}
+
+} // namespace
+
+TEST(Clearance, TrianglesAgainstBruteForce)
+{
+    // A quarter torus (pipe radius 0.025 m, bend radius 0.075 m) in quads of
+    // two triangles, and a few degenerate ones (a point, a line)
+    std::vector<Vec3> a, b, c;
+    quarterTorus(a, b, c);
+    // (the quads' first corners: a[2 (16 i + j)] is the point (i, j) of the grid)
+    const auto at = [&](int i, int j) { return a[static_cast<std::size_t>(2*(16*i + j))]; };
+    const Vec3 p33 = at(3, 3), p51 = at(5, 1), p61 = at(6, 1), p71 = at(7, 1);
+    a.push_back(p33); b.push_back(p33); c.push_back(p33);
+    a.push_back(p51); b.push_back(p61); c.push_back(p71);
     const double cap = 1e-3;
     TriangleClearance cl;
     cl.build(a, b, c, cap);
@@ -84,23 +98,8 @@ TEST(Clearance, SweepAgainstBruteForce)
     // early bound). Starting points within 1.5 mm of the wall, directions of
     // every kind (towards the wall, away, along it within a degree), R of 50
     // to 300 um
-    const double rp = 0.025, rb = 0.075, pi = std::acos(-1.0);
-    const int nTheta = 24, nPhi = 16;
     std::vector<Vec3> a, b, c;
-    const auto at = [&](int i, int j)
-    {
-        const double th = 0.5*pi*i/nTheta, ph = 2*pi*j/nPhi;
-        const double rr = rb + rp*std::cos(ph);
-        return Vec3(rr*std::cos(th), rr*std::sin(th), rp*std::sin(ph));
-    };
-    for (int i = 0; i < nTheta; ++i)
-    {
-        for (int j = 0; j < nPhi; ++j)
-        {
-            a.push_back(at(i, j)); b.push_back(at(i + 1, j)); c.push_back(at(i + 1, j + 1));
-            a.push_back(at(i, j)); b.push_back(at(i + 1, j + 1)); c.push_back(at(i, j + 1));
-        }
-    }
+    quarterTorus(a, b, c);
     const double cap = 4e-3;
     TriangleClearance cl;
     cl.build(a, b, c, cap);
