@@ -346,11 +346,7 @@ double SphereSnapshot::gapToAdded(const Vec3& x, double r, std::int64_t id, std:
 
 double SphereSnapshot::gap(const Vec3& x, double r, std::int64_t id, double range) const
 {
-    double g = range;
-    for (const Entry& e : extra_)
-    {
-        if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);
-    }
+    double g = gapToAdded(x, r, id, 0, range);
     visit(x, r, [&] { return g; }, [&](const Entry& e)
     {
         if (e.id != id) g = std::min(g, (x - e.c).norm() - r - e.r);

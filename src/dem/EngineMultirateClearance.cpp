@@ -19,10 +19,10 @@
 // (SphereLines, with a caller's bound of the acceleration out of contact) may
 // allow the step: each neighbour keeps to its line until its time B. A
 // particle that appears during the block does so at a foreign surface (the
-// term 2 r_new + V dt + V H keeps coasting
-// particles clear of it until their steps end) or at an injection surface
-// where multirateRoomFor allows it (out of reach of every coasting step), and
-// enters the snapshot; a pair gap found before it came is checked against it.
+// term 2 r_new + V dt + V H keeps coasting particles clear of it until their
+// steps end) or at an injection surface where multirateRoomFor allows it (out
+// of reach of every coasting step), and enters the snapshot; a pair gap found
+// before it came is checked against it.
 #include "dem/EngineInternal.hpp"
 
 #include <algorithm>
